@@ -21,6 +21,8 @@ add_library(oobleck_framework SHARED
   core/Schema.cpp
   core/Simulation.cpp
   core/Timeseries.cpp
+  core/BlockAverage.cpp
+  core/StateArchive.cpp
   core/Units.cpp
   fluid/Boundaries.cpp
   fluid/Fields.cpp

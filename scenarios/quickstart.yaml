@@ -1,10 +1,14 @@
-# Quick start: water sheared at 1000 /s between Lees-Edwards planes in a
-# 32 um cube (1 um cells). Starting from rest, momentum diffuses in from the
-# planes until the fluid carries the linear Couette profile and the mean
-# viscous shear stress reaches eta * shear_rate = 1.0 Pa. About two diffusion
-# times L^2 / nu; under a minute on two cores.
-# Keys that matter: domain.shear_rate, domain.cells, units.dx, units.tau
-# (sets dt), run.time. Plot: tools/plot_run out/quickstart/quickstart.h5
+# Quick start: a small sheared suspension. Spheres of radius 4 um (standard
+# deviation 0.2 um) at phi = 0.40 in water, a 32 um cube sheared at 6000 /s
+# between Lees-Edwards planes; the paper's short-range physics: lubrication
+# below one lattice spacing, the contact layer d_c = 0.001 R, friction
+# (mu = 0.5) above the critical load F_CL = 1e-10 N (sigma_0 = 0.34 Pa).
+# Runs to strain 2 (about 2000 fluid steps, under a minute on two cores) and
+# writes out/quickstart/: summary.json (steady-state means with errors, after
+# strain 0.5), quickstart.h5, quickstart.xdmf, and with tools/plot_run the
+# plot quickstart.png of eta_r, mu, P and Z against strain.
+# Keys that matter: domain.shear_rate (sigma / sigma_0), modules.shape_clumps.
+# packing.volume_fraction, modules.friction_luding.mu, modules.critical_load.force.
 name: quickstart
 units:
   dx: 1 um
@@ -15,12 +19,18 @@ fluid:
 domain:
   cells: [32, 32, 32]
   boundary: {x: periodic, y: lees_edwards, z: periodic}
-  shear_rate: 1000 /s
+  shear_rate: 6000 /s
 run:
-  time: 2 ms
+  strain: 2
 modules:
-  fluid_lbm:
-    stencil: D3Q19
-    collision: trt
-  observers:
-    every: 100
+  fluid_lbm: {initial: {flow: shear}}
+  shape_clumps:
+    radius: 4 um
+    radius_std: 0.2 um
+    packing: {volume_fraction: 0.40, gap: 0.05 um, seed: 1}
+  coupling_nt: {}
+  lubrication: {}
+  repulsion: {c0: 1.0e-16 J, thickness_relative: 0.001}
+  critical_load: {force: 1.0e-10 N}
+  friction_luding: {mu: 0.5, stiffness: 0.25 N/m}
+  observers: {every: 20, discard_strain: 0.5}

@@ -25,6 +25,7 @@ add_executable(oobleck_tests
   physics/test_couette.cpp
   physics/test_forcing.cpp
   physics/test_free_bodies.cpp
+  physics/test_suspension_stress.cpp
   physics/test_friction_plugins.cpp
   physics/test_jamming.cpp
   physics/test_lubrication.cpp
@@ -32,6 +33,7 @@ add_executable(oobleck_tests
   physics/test_stokes_drag.cpp
   physics/test_taylor_green.cpp
   regression/test_scenarios.cpp
+  regression/test_restart.cpp
 )
 target_link_libraries(oobleck_tests PRIVATE oobleck_framework oobleck_modules Catch2::Catch2 ${HDF5_C_LIBRARIES})
 target_include_directories(oobleck_tests PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -8,13 +8,15 @@
 namespace oobleck::app {
 
 const char* const kUsage = R"(usage:
-  oobleck run SCENARIO.yaml [--set key=value]... [--out DIR] [--threads N]
+  oobleck run SCENARIO.yaml [--set key=value]... [--out DIR] [--threads N] [--restart CHECKPOINT]
+                                     continues from CHECKPOINT (<out>/<name>.checkpoint) when given
   oobleck check SCENARIO.yaml [--set key=value]...   validate; print units and pipeline
   oobleck modules                                    registered modules and their parameters
   oobleck bench fluid [--size 64,128] [--threads 1,2] [--stencil D3Q19|D3Q27]
                       [--collision trt|bgk] [--seconds S] [--rounds N]
   oobleck bench coupling [--rounds STEPS]          the paper's system: fluid alone vs with bodies
-exit status: 0 success, 1 the run failed, 2 bad input
+  oobleck bench contacts [--rounds STEPS]          pair laws and sub-steps of the paper's system
+exit status: 0 success, 1 the run failed, 2 bad input, 128 + N stopped by signal N (checkpoint written)
 )";
 
 namespace {
@@ -65,6 +67,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       cl.overrides.push_back(a.substr(6));
     else if (a == "--out")
       cl.out = value();
+    else if (a == "--restart")
+      cl.restart = value();
     else if (a == "--threads" && cl.command == "bench")
       cl.bench_threads = to_ints(a, value());
     else if (a == "--threads")

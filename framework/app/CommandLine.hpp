@@ -11,6 +11,7 @@ struct CommandLine {
   std::vector<std::string> positional;   // scenario file, bench target
   std::vector<std::string> overrides;    // --set key=value
   std::optional<std::string> out;        // --out DIR
+  std::optional<std::string> restart;    // --restart CHECKPOINT
   std::optional<int> threads;            // --threads N
   std::vector<int> sizes;                // bench --size 64,128
   std::vector<int> bench_threads;        // bench --threads 1,2

@@ -1,7 +1,9 @@
 // The `oobleck` command line: run, check, modules, bench (DESIGN.md sec. 6).
 #include <spdlog/spdlog.h>
 
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #if defined(_OPENMP)
 #include <omp.h>
@@ -51,6 +53,10 @@ void progress_line(const Run& run, double elapsed) {
                sim.units().label(dim::time), strain, rate, mlups, (total - step) / std::max(rate, 1e-9));
 }
 
+/// Set by SIGINT or SIGTERM: the run stops after the step in progress.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void request_stop(int signal) { stop_signal = signal; }
+
 int run(const CommandLine& cl) {
 #if defined(_OPENMP)
   if (cl.threads) omp_set_num_threads(*cl.threads);
@@ -58,14 +64,24 @@ int run(const CommandLine& cl) {
   Run run(Scenario::from_file(scenario_path(cl), cl.overrides));
   if (cl.out) run.set_output_directory(*cl.out);
   io::prepare_output_directory(run.output_directory());
+  run.enable_checkpoints();
+  if (cl.restart) run.restore_checkpoint(*cl.restart);
   std::cout << run.describe();
+  if (cl.restart) spdlog::info("continuing from {} at step {}", *cl.restart, run.simulation().clock().step);
   warn_about_groups(run);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   try {
-    run.execute(progress_line);
+    run.execute(progress_line, &stop_signal);
   } catch (const RunError& e) {
+    const bool kept = std::filesystem::exists(run.checkpoint());
     throw RunError("run '" + run.name() + "' failed at step " + std::to_string(run.simulation().clock().step) + ": " +
-                   e.what());
+                   e.what() +
+                   (kept ? "\nThe last checkpoint is " + run.checkpoint().string() +
+                               " (oobleck run SCENARIO --restart " + run.checkpoint().string() + ")."
+                         : std::string()));
   }
+  run.save_checkpoint(run.checkpoint());
   const auto& contacts = run.simulation().contact_store().stats;
   if (contacts.overlaps > 0)
     spdlog::warn(
@@ -76,8 +92,17 @@ int run(const CommandLine& cl) {
   if (contacts.capped_steps > 0)
     spdlog::warn("{} fluid steps wanted more than contacts.max_substeps sub-steps", contacts.capped_steps);
   const io::RunFiles files = io::write_run_output(run, run.output_directory());
-  spdlog::info("done: {} steps in {:.2f} s; wrote {}, {}{}", run.simulation().clock().step, run.wall_seconds(),
-               files.hdf5.string(), files.summary.string(), files.xdmf.empty() ? "" : ", " + files.xdmf.string());
+  if (stop_signal != 0) {
+    spdlog::warn(
+        "stopped by signal {} after step {} of {}; wrote {} and the output so far. Continue with: oobleck run {} "
+        "--restart {}",
+        static_cast<int>(stop_signal), run.simulation().clock().step, run.simulation().clock().total_steps,
+        run.checkpoint().string(), scenario_path(cl), run.checkpoint().string());
+    return 128 + stop_signal;
+  }
+  spdlog::info("done: {} steps in {:.2f} s; wrote {}, {}{}, {}", run.simulation().clock().step, run.wall_seconds(),
+               files.hdf5.string(), files.summary.string(), files.xdmf.empty() ? "" : ", " + files.xdmf.string(),
+               run.checkpoint().string());
   return 0;
 }
 

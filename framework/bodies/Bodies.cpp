@@ -3,7 +3,37 @@
 #include <cmath>
 #include <numbers>
 
+#include "framework/core/StateArchive.hpp"
+
 namespace oobleck::bodies {
+
+void Bodies::archive(StateArchive& a) {
+  a.scope("bodies.");
+  a.vector("id", id);
+  a.vector("position", position);
+  a.vector("orientation", orientation);
+  a.vector("velocity", velocity);
+  a.vector("angular_momentum", angular_momentum);
+  a.vector("angular_velocity", angular_velocity);
+  a.vector("force_fluid", force_fluid);
+  a.vector("torque_fluid", torque_fluid);
+  a.vector("moment_fluid", moment_fluid);
+  a.vector("force", force);
+  a.vector("torque", torque);
+  a.vector("force_external", force_external);
+  a.vector("mass", mass);
+  a.vector("inertia", inertia);
+  a.vector("prescribed", prescribed);
+  a.vector("first_sphere", first_sphere);
+  a.vector("number_of_spheres", number_of_spheres);
+  a.vector("volume", volume);
+  a.vector("body", body);
+  a.vector("offset", offset);
+  a.vector("radius", radius);
+  a.vector("sphere_position", sphere_position);
+  a.value("next_id", next_id_);
+  a.scope("");
+}
 
 int Bodies::add(const Shape& shape, double density, const BodyState& s) {
   const int b = static_cast<int>(size());

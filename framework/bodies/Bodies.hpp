@@ -23,6 +23,10 @@
 
 #include "framework/bodies/Shape.hpp"
 
+namespace oobleck {
+class StateArchive;
+}
+
 namespace oobleck::bodies {
 
 struct BodyState {
@@ -66,6 +70,9 @@ class Bodies {
 
   double kinetic_energy() const;
   Eigen::Vector3d momentum() const;
+
+  /// Saves or restores every array (checkpoints).
+  void archive(StateArchive& archive);
 
   std::vector<std::int64_t> id;
   std::vector<Eigen::Vector3d> position;

@@ -4,7 +4,19 @@
 #include <array>
 #include <cmath>
 
+#include "framework/core/StateArchive.hpp"
+
 namespace oobleck::bodies {
+
+void NeighbourList::archive(StateArchive& a) {
+  a.scope("neighbours.");
+  a.vector("pairs", pairs_);
+  a.vector("built_at", built_at_);
+  a.vector("built_radius", built_radius_);
+  a.value("built_offset", built_offset_);
+  a.value("builds", builds_);
+  a.scope("");
+}
 namespace {
 
 double max_radius(const Bodies& b) {

@@ -17,6 +17,10 @@
 #include "framework/bodies/Bodies.hpp"
 #include "framework/core/Domain.hpp"
 
+namespace oobleck {
+class StateArchive;
+}
+
 namespace oobleck::bodies {
 
 class NeighbourList {
@@ -32,6 +36,8 @@ class NeighbourList {
   /// Sphere index pairs (i < j) of different bodies.
   const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
   long builds() const { return builds_; }
+  /// Saves or restores the list and the state it was built from (checkpoints).
+  void archive(StateArchive& archive);
   double range() const { return range_; }
   double skin() const { return skin_; }
 

@@ -3,7 +3,29 @@
 #include <algorithm>
 #include <numeric>
 
+#include "framework/core/StateArchive.hpp"
+
 namespace oobleck::contacts {
+
+void ContactStore::archive(StateArchive& a) {
+  a.scope("contacts.");
+  a.vector("sphere_i", sphere_i);
+  a.vector("sphere_j", sphere_j);
+  a.vector("history", history);
+  a.vector("load", load);
+  a.vector("force_lubrication", force_lubrication);
+  a.vector("force_normal", force_normal);
+  a.vector("force_friction", force_friction);
+  a.vector("branch", branch);
+  a.vector("gap", gap);
+  a.vector("frictional", frictional);
+  a.vector("sphere_offset", sphere_offset);
+  a.vector("sphere_pairs", sphere_pairs);
+  a.vector("keys", keys_);
+  a.vector("swapped", swapped_);
+  a.value("stats", stats);
+  a.scope("");
+}
 namespace {
 
 /// Stable identity of sphere s: its body's id and its place within the body.

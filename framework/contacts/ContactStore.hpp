@@ -16,6 +16,10 @@
 #include "framework/bodies/Bodies.hpp"
 #include "framework/contacts/PairLaw.hpp"
 
+namespace oobleck {
+class StateArchive;
+}
+
 namespace oobleck::contacts {
 
 /// Counters of the sub-step loop and the pair pipeline.
@@ -37,6 +41,8 @@ class ContactStore {
   /// Resizes to the new pair list, carrying history over by sphere identity.
   void rebuild(std::span<const std::pair<int, int>> pairs, const bodies::Bodies& bodies);
   std::size_t size() const { return history.size(); }
+  /// Saves or restores pairs, histories, loads and counters (checkpoints).
+  void archive(StateArchive& archive);
 
   // Per pair p (n_pairs), lattice units:
   std::vector<int> sphere_i, sphere_j;  // its spheres (i < j)

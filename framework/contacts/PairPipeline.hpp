@@ -43,6 +43,7 @@ class PairPipeline final : public Module {
   void run(Phase phase, Simulation& sim) override;
   Access access() const override { return {{"bodies.pose"}, {"bodies.contact_load"}}; }
   std::string describe(Phase phase) const override;
+  void archive(StateArchive& archive) override { list_->archive(archive); }
 
   /// Fills states[k] for pairs [first, first + states.size()) of the list at
   /// lattice time t, with the bodies' velocities or, if given, `velocities`.

@@ -83,8 +83,13 @@ double Domain::lees_edwards_offset(double time) const {
 void Domain::wrap(Eigen::Vector3d& x, Eigen::Vector3d& v, double time) const {
   const Eigen::Vector3d L = length();
   if (boundaries_[1] == Boundary::lees_edwards) {
-    while (x.y() >= L.y()) x.y() -= L.y(), x.x() -= lees_edwards_offset(time), v.x() -= lees_edwards_velocity();
-    while (x.y() < 0.0) x.y() += L.y(), x.x() += lees_edwards_offset(time), v.x() += lees_edwards_velocity();
+    const double images = std::floor(x.y() / L.y());  // planes crossed upwards (negative: downwards)
+    if (images != 0.0) {
+      x.y() -= images * L.y();
+      x.x() -= images * lees_edwards_offset(time);
+      v.x() -= images * lees_edwards_velocity();
+      if (x.y() >= L.y()) x.y() = 0.0;  // rounding of a tiny negative y
+    }
   }
   for (int a = 0; a < 3; ++a)
     if (boundaries_[static_cast<std::size_t>(a)] != Boundary::walls) {

@@ -15,6 +15,7 @@ namespace oobleck {
 class ConfigNode;
 class Schema;
 class Simulation;
+class StateArchive;
 
 /// Named pieces of state a module reads or writes ("lattice.populations",
 /// "bodies.force"). A writer of a resource runs before its readers.
@@ -39,6 +40,9 @@ class Module {
   virtual void run(Phase phase, Simulation& sim) = 0;
   virtual Access access() const { return {}; }
   virtual Requirements requirements() const { return {}; }
+  /// Saves or restores (StateArchive::loading) what this module carries from
+  /// one fluid step to the next outside the Simulation; most carry nothing.
+  virtual void archive(StateArchive& archive) { (void)archive; }
   /// One line for the printed pipeline: what this module does in `phase`.
   virtual std::string describe(Phase phase) const {
     (void)phase;

@@ -10,6 +10,7 @@
 #include "framework/core/Error.hpp"
 #include "framework/core/Plugins.hpp"
 #include "framework/core/Registry.hpp"
+#include "framework/core/StateArchive.hpp"
 
 namespace oobleck {
 namespace {
@@ -35,6 +36,10 @@ const Schema& output_schema() {
     Schema s("Where and what to write.");
     s.text("directory", "output directory (default out/<name>); --out overrides it");
     s.boolean("fields", "write the final fluid fields (velocity, density) to /fields").fallback("true");
+    s.integer("checkpoint_every",
+              "fluid steps between checkpoints (<name>.checkpoint, for --restart); 0: only at the end and on "
+              "SIGINT/SIGTERM. Default: a tenth of the run")
+        .at_least(0);
     return s;
   }();
   return s;
@@ -136,6 +141,8 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
   output_directory_ =
       output.has("directory") ? std::filesystem::path(output.text("directory")) : std::filesystem::path("out") / name_;
   write_fields_ = output.boolean("fields");
+  checkpoint_every_ =
+      output.has("checkpoint_every") ? output.integer("checkpoint_every") : std::max(1L, sim.clock().total_steps / 10);
 
   if (sim.domain().sheared()) {
     sim.units().report("shear_rate_lattice", std::abs(sim.domain().shear_rate()), std::nullopt,
@@ -199,12 +206,45 @@ std::string Run::describe() const {
   return s.str();
 }
 
-double Run::execute(const std::function<void(const Run&, double)>& progress) {
+namespace {
+/// The state outside the Simulation: each module's, in schedule order.
+void archive_run(StateArchive& a, Simulation& sim, Scheduler& scheduler, const std::string& name) {
+  std::string scenario = name;
+  a.text("scenario", scenario);
+  if (a.loading() && scenario != name)
+    throw InputError("the checkpoint was written by scenario '" + scenario + "', not '" + name + "'.");
+  sim.archive(a);
+  for (const auto& m : scheduler.modules()) {
+    a.scope("modules." + std::string(m->name()) + ".");
+    m->archive(a);
+    a.scope("");
+  }
+}
+}  // namespace
+
+void Run::save_checkpoint(const std::filesystem::path& path) {
+  StateArchive a;
+  archive_run(a, *sim_, *scheduler_, name_);
+  a.write(path);
+}
+
+void Run::restore_checkpoint(const std::filesystem::path& path) {
+  StateArchive a = StateArchive::read(path);
+  archive_run(a, *sim_, *scheduler_, name_);
+  if (sim_->clock().step > sim_->clock().total_steps)
+    throw InputError("checkpoint '" + path.string() + "' is at step " + std::to_string(sim_->clock().step) +
+                     ", past this run's " + std::to_string(sim_->clock().total_steps) + " steps.");
+}
+
+double Run::execute(const std::function<void(const Run&, double)>& progress, const volatile std::sig_atomic_t* stop) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   auto last = start;
-  while (!finished()) {
+  while (!finished() && !(stop && *stop)) {
     step();
+    const long step = sim_->clock().step;
+    if (checkpoints_ && checkpoint_every_ > 0 && step % checkpoint_every_ == 0 && !finished())
+      save_checkpoint(checkpoint());
     const auto now = clock::now();
     if (progress && std::chrono::duration<double>(now - last).count() >= progress_interval_s_) {
       last = now;

@@ -5,6 +5,7 @@
 // before any step runs.
 #include <yaml-cpp/yaml.h>
 
+#include <csignal>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -42,12 +43,26 @@ class Run {
   /// Units, box and pipeline, as printed by `oobleck check` and at the start of a run.
   std::string describe() const;
 
+  /// Writes a checkpoint of the whole state, atomically (StateArchive.hpp).
+  void save_checkpoint(const std::filesystem::path& path);
+  /// Continues from a checkpoint of this scenario: the state after its step.
+  /// Throws InputError if it was written by another scenario or box.
+  void restore_checkpoint(const std::filesystem::path& path);
+
   /// Advances one fluid step.
   void step() { scheduler_->step(*sim_); }
   bool finished() const { return sim_->clock().step >= sim_->clock().total_steps; }
   /// Steps to the end, calling `progress` at most every `progress_interval_s`
-  /// seconds of wall time. Returns the wall time spent stepping.
-  double execute(const std::function<void(const Run&, double elapsed_s)>& progress = {});
+  /// seconds of wall time and, once enable_checkpoints() was called, writing
+  /// checkpoint() every checkpoint_every() steps. Stops early, after a whole step, once `*stop` is set (a signal).
+  /// Returns the wall time spent stepping.
+  double execute(const std::function<void(const Run&, double elapsed_s)>& progress = {},
+                 const volatile std::sig_atomic_t* stop = nullptr);
+  /// `<output directory>/<name>.checkpoint`, and the steps between its writes (0: none on the way).
+  std::filesystem::path checkpoint() const { return output_directory_ / (name_ + ".checkpoint"); }
+  long checkpoint_every() const { return checkpoint_every_; }
+  /// For runs with an output directory (the command line), not for tests.
+  void enable_checkpoints() { checkpoints_ = true; }
   double wall_seconds() const { return wall_seconds_; }
   double progress_interval_s() const { return progress_interval_s_; }
 
@@ -60,6 +75,8 @@ class Run {
   std::filesystem::path output_directory_;
   bool write_fields_ = true;
   double progress_interval_s_ = 5.0;
+  long checkpoint_every_ = 0;
+  bool checkpoints_ = false;
   double wall_seconds_ = 0.0;
 };
 

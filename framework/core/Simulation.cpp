@@ -3,8 +3,18 @@
 #include <stdexcept>
 
 #include "framework/core/Error.hpp"
+#include "framework/core/StateArchive.hpp"
 
 namespace oobleck {
+
+void Simulation::archive(StateArchive& a) {
+  a.value("clock.step", clock_.step);
+  a.value("clock.substeps", clock_.substeps);
+  if (lattice_) lattice_->archive(a);
+  bodies_.archive(a);
+  contact_store_.archive(a);
+  timeseries_.archive(a);
+}
 
 fluid::Lattice& Simulation::lattice() {
   if (!lattice_) throw std::logic_error("no lattice: the scenario has no fluid module");

@@ -53,6 +53,10 @@ class Simulation {
   contacts::ContactStore& contact_store() { return contact_store_; }
   const contacts::ContactStore& contact_store() const { return contact_store_; }
 
+  /// Saves or restores the state of the run: clock, lattice, bodies, contact
+  /// store and time series (Run adds the modules' own state).
+  void archive(StateArchive& archive);
+
   bool has_lattice() const { return lattice_ != nullptr; }
   fluid::Lattice& lattice();
   const fluid::Lattice& lattice() const;

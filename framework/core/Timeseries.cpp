@@ -1,6 +1,9 @@
 #include "framework/core/Timeseries.hpp"
 
+#include <algorithm>
 #include <limits>
+
+#include "framework/core/StateArchive.hpp"
 
 namespace oobleck {
 
@@ -25,6 +28,17 @@ void Timeseries::record(int id, long step, double value) {
     for (auto& c : columns_) c.values.push_back(std::numeric_limits<double>::quiet_NaN());
   }
   columns_[static_cast<std::size_t>(id)].values.back() = value;
+}
+
+std::size_t Timeseries::steady_row() const {
+  return static_cast<std::size_t>(std::lower_bound(steps_.begin(), steps_.end(), steady_start_) - steps_.begin());
+}
+
+void Timeseries::archive(StateArchive& a) {
+  a.scope("timeseries.");
+  a.vector("step", steps_);
+  for (auto& c : columns_) a.vector(c.name, c.values);
+  a.scope("");
 }
 
 const Timeseries::Column* Timeseries::find(const std::string& name) const {

@@ -10,6 +10,8 @@
 
 namespace oobleck {
 
+class StateArchive;
+
 class Timeseries {
  public:
   struct Column {
@@ -31,10 +33,21 @@ class Timeseries {
   const Column* find(const std::string& name) const;
   bool empty() const { return steps_.empty(); }
 
+  /// First step of the steady state: rows from here on enter the run's
+  /// averages (summary.json); the start-up before it is discarded.
+  void set_steady_start(long step) { steady_start_ = step; }
+  long steady_start() const { return steady_start_; }
+  /// Index of the first row at or after steady_start().
+  std::size_t steady_row() const;
+
+  /// Saves or restores the rows recorded so far, column by column (checkpoints).
+  void archive(StateArchive& archive);
+
  private:
   std::vector<long> steps_;
   std::vector<Column> columns_;
   std::size_t reserved_ = 0;
+  long steady_start_ = 0;
 };
 
 }  // namespace oobleck

@@ -1,5 +1,6 @@
 #include "framework/fluid/Fields.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace oobleck::fluid {
@@ -7,8 +8,9 @@ namespace {
 
 constexpr std::size_t kParallelCells = 4096;  // as in StreamCollide.cpp
 
-/// Calls visit(cell, rho, u, pi_neq) for every interior cell, with pi_neq the
-/// non-equilibrium second moment sum_q f_q^neq c_q c_q.
+/// Calls visit(x, y, z, rho, u, pi_neq, omega) for every interior cell, with
+/// pi_neq the non-equilibrium second moment sum_q f_q^neq c_q c_q and omega
+/// the rate at which the cell's collision relaxes it (see Fields.hpp).
 template <class S, class Visit>
 void for_each_cell(const Lattice& lat, Visit&& visit) {
   const double* f = lat.current();
@@ -18,6 +20,9 @@ void for_each_cell(const Lattice& lat, Visit&& visit) {
     off[static_cast<std::size_t>(q)] =
         static_cast<std::ptrdiff_t>(q) * static_cast<std::ptrdiff_t>(stride) - lat.offset(q);
   const Eigen::Vector3d F = lat.model().body_force;
+  const double omega = 1.0 / lat.model().tau;
+  const SolidCoverage* solid = lat.solid();
+  const double* weight = solid != nullptr && solid->op() != SolidOperator::sc2 ? solid->weight() : nullptr;
   const auto [nx, ny, nz] = lat.cells();
 #pragma omp for collapse(2) schedule(static)
   for (int z = 0; z < nz; ++z)
@@ -36,7 +41,7 @@ void for_each_cell(const Lattice& lat, Visit&& visit) {
         }
         const Eigen::Vector3d u = (j + 0.5 * F) / rho;
         pi -= rho * (u * u.transpose() + kCs2 * Eigen::Matrix3d::Identity());
-        visit(x, y, z, rho, u, pi);
+        visit(x, y, z, rho, u, pi, weight != nullptr ? omega * (1.0 - std::min(weight[i], 1.0)) : omega);
       }
 }
 
@@ -64,12 +69,11 @@ Eigen::Matrix3d viscous_stress(const Eigen::Matrix3d& pi_neq, const Eigen::Vecto
 
 FluidTotals fluid_totals(const Lattice& lat) {
   FluidTotals total;
-  const double omega = 1.0 / lat.model().tau;
   const Eigen::Vector3d F = lat.model().body_force;
 #pragma omp parallel if (lat.interior_cells() >= kParallelCells)
   {
     FluidTotals mine;
-    dispatch(lat, [&](int, int, int, double rho, const Eigen::Vector3d& u, const Eigen::Matrix3d& pi) {
+    dispatch(lat, [&](int, int, int, double rho, const Eigen::Vector3d& u, const Eigen::Matrix3d& pi, double omega) {
       mine.mass += rho;
       mine.momentum += rho * u;
       mine.kinetic_energy += 0.5 * rho * u.squaredNorm();
@@ -92,19 +96,20 @@ void fluid_fields(const Lattice& lat, FluidFieldArrays& out) {
   out.density.resize(cells);
   out.velocity.resize(3 * cells);
   out.viscous_stress.resize(6 * cells);
-  const double omega = 1.0 / lat.model().tau;
   const Eigen::Vector3d F = lat.model().body_force;
 #pragma omp parallel if (cells >= kParallelCells)
-  dispatch(lat, [&](int x, int y, int z, double rho, const Eigen::Vector3d& u, const Eigen::Matrix3d& pi) {
-    const std::size_t n = static_cast<std::size_t>(x) +
-                          static_cast<std::size_t>(nx) * (static_cast<std::size_t>(y) +
-                                                          static_cast<std::size_t>(ny) * static_cast<std::size_t>(z));
-    out.density[n] = rho;
-    for (int d = 0; d < 3; ++d) out.velocity[3 * n + static_cast<std::size_t>(d)] = u[d];
-    const Eigen::Matrix3d s = viscous_stress(pi, u, F, omega);
-    const double packed[6] = {s(0, 0), s(0, 1), s(0, 2), s(1, 1), s(1, 2), s(2, 2)};
-    for (std::size_t k = 0; k < 6; ++k) out.viscous_stress[6 * n + k] = packed[k];
-  });
+  dispatch(lat,
+           [&](int x, int y, int z, double rho, const Eigen::Vector3d& u, const Eigen::Matrix3d& pi, double omega) {
+             const std::size_t n =
+                 static_cast<std::size_t>(x) +
+                 static_cast<std::size_t>(nx) *
+                     (static_cast<std::size_t>(y) + static_cast<std::size_t>(ny) * static_cast<std::size_t>(z));
+             out.density[n] = rho;
+             for (int d = 0; d < 3; ++d) out.velocity[3 * n + static_cast<std::size_t>(d)] = u[d];
+             const Eigen::Matrix3d s = viscous_stress(pi, u, F, omega);
+             const double packed[6] = {s(0, 0), s(0, 1), s(0, 2), s(1, 1), s(1, 2), s(2, 2)};
+             for (std::size_t k = 0; k < 6; ++k) out.viscous_stress[6 * n + k] = packed[k];
+           });
   (void)nz;
 }
 

@@ -7,6 +7,15 @@
 //   sigma'_ab = -(1 - omega+/2) [sum_q f_q^neq c_qa c_qb + (F_a u_b + u_a F_b)/2]
 // with f^neq = f - f^eq(rho, u) (Kruger et al. 2017, sec. 6.3); the force term
 // makes sigma' vanish in uniform flow under a uniform force, as it must.
+// The factor is the mean of the pre- and post-collision non-equilibrium
+// moments, the momentum the cell actually streams. In a partially saturated
+// cell of weight B the solid operators SC1 and SC3 leave that moment alone
+// (sum_q c c Omega^s_q = 0), so the cell relaxes it at omega (1 - B) and
+//   sigma'_ab = -(1 - omega+ (1 - B)/2) [...];
+// SC2 relaxes it at omega+ like the fluid. With this the lattice's stress plus
+// the solids' first moments (x - X) (x) F add up to the momentum flux through
+// a plane of pure fluid (tests/physics/test_suspension_stress.cpp); the
+// plain fluid factor misses the stress carried through the solids' interior.
 #include <Eigen/Core>
 #include <functional>
 #include <vector>

@@ -6,7 +6,13 @@
 #include <sys/mman.h>
 #endif
 
+#include "framework/core/StateArchive.hpp"
+
 namespace oobleck::fluid {
+
+void Lattice::archive(StateArchive& a) {
+  a.block("lattice.populations", current(), stride_ * static_cast<std::size_t>(stencil_.q) * sizeof(double));
+}
 
 void Lattice::Free::operator()(double* p) const { std::free(p); }
 

@@ -17,6 +17,10 @@
 #include "framework/fluid/SolidCoverage.hpp"
 #include "framework/fluid/Stencil.hpp"
 
+namespace oobleck {
+class StateArchive;
+}
+
 namespace oobleck::fluid {
 
 /// The fluid model's parameters that observers need to read the state back
@@ -69,6 +73,11 @@ class Lattice {
     solid_ = std::make_unique<SolidCoverage>(stride_, op);
     return *solid_;
   }
+
+  /// Saves or restores the current populations, halo included (checkpoints).
+  /// The solid coverage is not saved: the coupling maps the bodies afresh
+  /// each step, clearing the cells its own last mapping covered.
+  void archive(StateArchive& archive);
 
  private:
   struct Free {

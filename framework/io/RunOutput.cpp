@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "framework/core/BlockAverage.hpp"
 #include "framework/core/Error.hpp"
 #include "framework/core/Run.hpp"
 #include "framework/fluid/Fields.hpp"
@@ -30,6 +31,7 @@ void write_timeseries(Hdf5File& h5, const Simulation& sim) {
   const Units& u = sim.units();
   const std::size_t rows = ts.steps().size();
   h5.group("/timeseries");
+  h5.attribute("/timeseries", "steady_start_step", static_cast<double>(ts.steady_start()));
   std::vector<std::int64_t> steps(ts.steps().begin(), ts.steps().end());
   h5.write("/timeseries/step", steps, {rows});
   std::vector<double> values(rows);
@@ -168,13 +170,59 @@ Json summary(const Run& run) {
                             std::to_string(*g.limit));
   }
 
+  // Steady-state averages over the rows from ts.steady_start() on (block averaging).
   Json& obs = j["observables"] = Json::object();
+  std::vector<std::pair<std::string, BlockAverage>> averages;
+  const std::size_t first = ts.steady_row();
+  if (!ts.empty()) {
+    j["steady_state"]["from_step"] = ts.steady_start();
+    j["steady_state"]["samples"] = static_cast<double>(ts.steps().size() - std::min(first, ts.steps().size()));
+    if (sim.domain().sheared())
+      j["steady_state"]["from_strain"] = std::abs(sim.domain().shear_rate()) * static_cast<double>(ts.steady_start());
+    if (first >= ts.steps().size())
+      warnings.emplace_back(
+          "no steady-state averages: the run ends before its discarded start-up (observers."
+          "discard_strain or discard_fraction)");
+  }
   for (const auto& c : ts.columns()) {
     Json& o = obs[c.name];
     o["initial"] = c.values.empty() ? NAN : u.to_si(c.values.front(), c.dimension);
     o["final"] = c.values.empty() ? NAN : u.to_si(c.values.back(), c.dimension);
+    BlockAverage steady = block_average(std::span<const double>(c.values).subspan(std::min(first, c.values.size())));
+    steady.mean = u.to_si(steady.mean, c.dimension);  // to_si is a pure scale: the error converts alike
+    steady.error = u.to_si(steady.error, c.dimension);
+    o["mean"] = steady.mean;
+    o["err"] = steady.error;
     o["unit"] = u.label(c.dimension);
+    averages.emplace_back(c.name, steady);
   }
+  // The paper's quantities under short names, for sweeps (tools/sweep, tools/rheology).
+  const std::pair<const char*, const char*> rheology[] = {{"mu", "macroscopic_friction"},
+                                                          {"Iv", "viscous_number"},
+                                                          {"P", "pressure"},
+                                                          {"sigma_shear", "stress_xy"},
+                                                          {"eta_r", "relative_viscosity"},
+                                                          {"phi", "volume_fraction"},
+                                                          {"Z", "coordination_number"},
+                                                          {"Z_backbone", "coordination_number_backbone"},
+                                                          {"frictional_fraction", "frictional_fraction"}};
+  auto average = [&](const std::string& column) -> const BlockAverage* {
+    for (const auto& [name, a] : averages)
+      if (name == column) return &a;
+    return nullptr;
+  };
+  for (const auto& [short_name, column] : rheology)
+    if (const BlockAverage* a = average(column)) {
+      j["rheology"][short_name]["mean"] = a->mean;
+      j["rheology"][short_name]["err"] = a->error;
+    }
+  const BlockAverage* sigma = average("stress_xy");
+  for (const auto& g : u.groups())
+    if (g.name == "sigma_0" && sigma) {  // reported in SI: sigma_tilde = sigma_shear / sigma_0
+      j["dimensionless"]["sigma_tilde"] = sigma->mean / g.value;
+      j["rheology"]["sigma_tilde"]["mean"] = sigma->mean / g.value;
+      j["rheology"]["sigma_tilde"]["err"] = sigma->error / g.value;
+    }
   for (const auto& r : sim.results()) {
     // "a.b.c" becomes {"a": {"b": {"c": value}}}.
     Json* node = &j;

@@ -22,7 +22,8 @@ const Schema& CouplingNT::schema() {
         "solid collision term, and the hydrodynamic force and torque on each body.");
     s.choice("weighting", {"B1", "B2"}, "B1 = eps; B2 = eps (tau - 1/2) / ((1 - eps) + (tau - 1/2))").fallback("B2");
     s.choice("operator", {"SC1", "SC2", "SC3"},
-             "solid collision operator of Owen et al. (2011): SC1 (Noble-Torczynski), SC2 (superposition), SC3")
+             "solid collision operator of Owen et al. (2011): SC1 (Noble-Torczynski), SC2 (superposition), SC3 "
+             "(fixed bodies only: a free, neutrally buoyant body goes unstable with it)")
         .fallback("SC1");
     s.integer("lines", "sub-cell lines per axis on cells the surface cuts (exact along each line)")
         .fallback("4")
@@ -116,7 +117,9 @@ void CouplingNT::map_bodies(Simulation& sim) {
     for (int m = 0; m < T; ++m)
       for (int s = 0; s < T; ++s) bin(m, s).clear();
     std::vector<Eigen::Vector3d>& centres = scratch_[static_cast<std::size_t>(me)];
-#pragma omp for schedule(dynamic, 8)
+    // Static: which thread maps a body, and so the order in which bodies sharing
+    // a cell add to it, must not change from run to run (restarts are bit for bit).
+#pragma omp for schedule(static)
     for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(b.size()); ++bi) {
       const auto body = static_cast<std::size_t>(bi);
       const int first = b.first_sphere[body], count = b.number_of_spheres[body];

@@ -8,6 +8,7 @@
 #include "framework/core/Error.hpp"
 #include "framework/core/Registry.hpp"
 #include "framework/core/Simulation.hpp"
+#include "framework/core/StateArchive.hpp"
 #include "framework/fluid/Fields.hpp"
 #include "modules/observers/SuspensionStress.hpp"
 
@@ -19,6 +20,15 @@ const Schema& Observers::schema() {
   static const Schema s = [] {
     Schema s("Records the run's observables into /timeseries every `every` fluid steps (and at t = 0).");
     s.integer("every", "fluid steps between observations").fallback("10").at_least(1);
+    s.real("discard_strain", dim::none,
+           "start-up strain left out of the steady-state averages in summary.json (sheared scenes)")
+        .fallback("1")
+        .at_least(0);
+    s.real("discard_fraction", dim::none,
+           "share of the run left out of the steady-state averages (scenes without shear)")
+        .fallback("0.5")
+        .at_least(0)
+        .below(1);
     s.boolean("drag_coefficient",
               "record K = F / (6 pi eta a U) of the one body against the mean flow, and put it in summary.json "
               "(validation of drag in periodic arrays)")
@@ -41,6 +51,18 @@ std::span<const Phase> Observers::phases() const { return kPhases; }
 
 void Observers::configure(const ConfigNode& own, Simulation& sim) {
   every_ = own.integer("every");
+  const Clock& clock = sim.clock();
+  const double rate = std::abs(sim.domain().shear_rate());
+  const long start =
+      sim.domain().sheared()
+          ? static_cast<long>(std::ceil(own.real("discard_strain") / rate))
+          : static_cast<long>(std::ceil(own.real("discard_fraction") * static_cast<double>(clock.total_steps)));
+  sim.timeseries().set_steady_start(start);
+  if (sim.domain().sheared() && !sim.bodies().empty() && sim.has_lattice()) {
+    const double a = sim.bodies().mean_equivalent_radius();
+    sim.units().report("Re_p", rate * a * a / sim.units().viscosity_lattice(), 0.1,
+                       "particle Reynolds number shear_rate a^2 / nu");
+  }
   fluid_ = sim.has_lattice();
   bodies_ = !sim.bodies().empty();
   if (!fluid_ && !bodies_) own.fail("", "has nothing to observe: the scenario has neither a fluid nor bodies.");
@@ -101,6 +123,10 @@ void Observers::configure(const ConfigNode& own, Simulation& sim) {
     overlaps_ = ts.declare("overlaps", dim::none, "pair evaluations at a gap <= 0 so far");
     contact_count_ = ts.declare("contacts", dim::none, "pairs the normal law pushes (gap < d_c)");
     frictional_count_ = ts.declare("frictional_contacts", dim::none, "pairs the friction gate holds frictional");
+    frictional_fraction_ =
+        ts.declare("frictional_fraction", dim::none, "f = frictional contacts / contacts (NaN without contacts)");
+    coordination_frictional_ =
+        ts.declare("coordination_number_frictional", dim::none, "Z_f = 2 frictional contacts / bodies");
     coordination_ = ts.declare("coordination_number", dim::none, "Z = 2 contacts / bodies");
     backbone_ =
         ts.declare("coordination_number_backbone", dim::none,
@@ -152,6 +178,10 @@ void Observers::observe_contacts(Simulation& sim, long step) {
   const contacts::Coordination z = contacts::coordination(sim.contact_store(), sim.bodies(), rattler_count_, counts_);
   ts.record(contact_count_, step, static_cast<double>(z.contacts));
   ts.record(frictional_count_, step, static_cast<double>(z.frictional));
+  ts.record(frictional_fraction_, step,
+            z.contacts > 0 ? static_cast<double>(z.frictional) / static_cast<double>(z.contacts) : NAN);
+  ts.record(coordination_frictional_, step,
+            2.0 * static_cast<double>(z.frictional) / static_cast<double>(sim.bodies().size()));
   ts.record(coordination_, step, z.all);
   ts.record(backbone_, step, z.backbone);
   stats.interval_steps = stats.interval_substeps = 0;
@@ -225,6 +255,11 @@ void Observers::run(Phase, Simulation& sim) {
   observe_stress(sim, step, fluid_ ? t.viscous_stress : Eigen::Matrix3d::Zero());
   if (contacts_) observe_contacts(sim, step);
   if (pair_resistance_) observe_pair_resistance(sim, step);
+}
+
+void Observers::archive(StateArchive& a) {
+  a.vector("pair_gaps", pair_gaps_);
+  a.vector("pair_forces", pair_forces_);
 }
 
 std::string Observers::describe(Phase) const {

@@ -32,6 +32,8 @@
 //   overlaps                    pair evaluations at a gap <= 0 so far
 //   contacts                    pairs the normal law pushes (gap < d_c)
 //   frictional_contacts         pairs the friction gate holds frictional
+//   frictional_fraction         f = frictional_contacts / contacts
+//   coordination_number_frictional  Z_f = 2 frictional_contacts / bodies
 //   coordination_number         Z = 2 contacts / bodies (contacts: pairs the normal law pushes)
 //   coordination_number_backbone  Z without rattlers (framework/contacts/Coordination.hpp)
 // With pair_resistance (two bodies driven against each other, validation):
@@ -62,6 +64,7 @@ class Observers final : public Module {
   }
   Requirements requirements() const override { return fluid_ ? Requirements{{"lattice.populations"}} : Requirements{}; }
   std::string describe(Phase phase) const override;
+  void archive(StateArchive& archive) override;
 
  private:
   long every_ = 10;
@@ -76,7 +79,7 @@ class Observers final : public Module {
   int volume_fraction_ = -1;
   int bodies_energy_ = -1, bodies_momentum_[3] = {-1, -1, -1}, drag_coefficient_ = -1;
   int substeps_mean_ = -1, substeps_max_ = -1, overlaps_ = -1, contact_count_ = -1, frictional_count_ = -1,
-      coordination_ = -1, backbone_ = -1;
+      frictional_fraction_ = -1, coordination_ = -1, coordination_frictional_ = -1, backbone_ = -1;
   int rattler_count_ = 4;
   std::vector<int> counts_;
   int pair_gap_ = -1, pair_force_ = -1;

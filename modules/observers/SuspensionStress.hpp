@@ -2,7 +2,8 @@
 // The volume-averaged stress of a suspension by part, tension positive
 // (Batchelor, J. Fluid Mech. 41, 545, 1970; the pair parts as in Mari et al.,
 // J. Rheol. 58, 1693, 2014):
-//   fluid          (1/V) sum_cells sigma'          the lattice's viscous stress
+//   fluid          (1/V) sum_cells sigma'          the lattice's viscous stress,
+//                  solid-covered cells included (framework/fluid/Fields.hpp)
 //   hydrodynamic   (1/V) sum_b sum_cells (x - X_b) (x) F_cell,b   coupling moments
 //   lubrication, repulsion, friction
 //                  (1/V) sum_pairs (X_j - X_i) (x) F_i   F_i the part's force on body i
@@ -11,12 +12,11 @@
 //   P = -tr(hydrodynamic + lubrication + repulsion + friction) / 3,
 // the paper's P = sum_i sigma_ii / 3 with compression counted positive (the
 // fluid's viscous stress is traceless). Lattice units.
-// The pair parts are exact (tests/physics/test_contacts.cpp) and pure fluid
-// gives eta_f shear_rate (test_couette.cpp). The split of the resolved
-// hydrodynamic stress is not yet validated: one free sphere (a = 4, phi =
-// 0.008, sphere_in_shear.yaml) gives eta_r - 1 = 0.0116 against Einstein's
-// 2.5 phi = 0.0205; the viscous stress the lattice reports inside covered
-// cells is not the fluid's there (issue 5).
+// The pair parts are exact (tests/physics/test_contacts.cpp), pure fluid
+// gives eta_f shear_rate (test_couette.cpp), and fluid plus hydrodynamic
+// parts equal the momentum flux through a plane of pure fluid to 1e-4, which
+// puts a dilute suspension on Einstein and Batchelor
+// (test_suspension_stress.cpp).
 #include <Eigen/Core>
 
 namespace oobleck {

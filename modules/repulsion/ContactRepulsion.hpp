@@ -11,7 +11,7 @@
 namespace oobleck {
 
 struct ContactRepulsion {
-  double c0;            // repulsion coefficient [force]
+  double c0;            // repulsion coefficient [force dx]
   double thickness;     // d_c [dx]
   double smallest_gap;  // where an overlap is evaluated [dx]
 

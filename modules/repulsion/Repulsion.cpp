@@ -17,7 +17,7 @@ const Schema& Repulsion::schema() {
     Schema s(
         "Contact repulsion layer F = -c0 (d - d_c)^2 / (d d_c^2) e_h for gap d <= d_c (the paper's eq. 1): the normal "
         "contact force, and the normal load the friction gate reads.");
-    s.real("c0", dim::force, "repulsion coefficient c0").mandatory().above(0);
+    s.real("c0", dim::energy, "repulsion coefficient c0, a force times a length (F_rep ~ c0 / d)").mandatory().above(0);
     s.real("thickness_relative", dim::none, "layer thickness d_c over the mean equivalent radius R")
         .fallback("0.001")
         .above(0);

@@ -193,7 +193,14 @@ void ShapeClumps::run(Phase phase, Simulation& sim) {
     return;
   }
   const double t = clock.end_of_substep_time();
-  for (std::size_t i = 0; i < b.size(); ++i) sim.domain().wrap(b.position[i], b.velocity[i], t);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (!b.position[i].allFinite() || !b.velocity[i].allFinite())
+      throw RunError("step " + std::to_string(clock.step) + ", sub-step " + std::to_string(clock.substep) + ": body " +
+                     std::to_string(b.id[i]) +
+                     " has a non-finite position or velocity; the coupling or a pair law went unstable "
+                     "(try a smaller shear rate, another coupling_nt.operator, or more sub-steps).");
+    sim.domain().wrap(b.position[i], b.velocity[i], t);
+  }
   b.update_sphere_positions();
 }
 

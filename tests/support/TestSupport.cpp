@@ -74,8 +74,8 @@ std::string num(double value) {
   return s.str();
 }
 
-CommandResult run_oobleck(const std::string& arguments) {
-  const std::string command = (binary_dir() / "oobleck").string() + " " + arguments + " 2>&1";
+CommandResult run_oobleck(const std::string& arguments, const std::string& prefix) {
+  const std::string command = prefix + (binary_dir() / "oobleck").string() + " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return {-1, "popen failed"};
   std::string output;

@@ -41,12 +41,13 @@ std::vector<double> profile_x(const Fields& f);
 /// A number written with full precision, for --set overrides.
 std::string num(double value);
 
-/// Runs `oobleck <arguments>` and returns its exit status and combined output.
+/// Runs `<prefix>oobleck <arguments>` (prefix e.g. "timeout 2 ") and returns
+/// its exit status and combined output.
 struct CommandResult {
   int status;
   std::string output;
 };
-CommandResult run_oobleck(const std::string& arguments);
+CommandResult run_oobleck(const std::string& arguments, const std::string& prefix = "");
 
 /// Writes text to a fresh file under the test's scratch directory.
 std::filesystem::path write_file(const std::string& name, const std::string& text);

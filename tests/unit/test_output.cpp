@@ -97,7 +97,7 @@ TEST_CASE("a run writes HDF5, XDMF and summary.json in the documented layout", "
 }
 
 TEST_CASE("SI scenarios write SI values with their units", "[io]") {
-  Run run = test::make_run("quickstart.yaml", {"domain.cells=[8, 8, 8]", "run.time=2 us"});
+  Run run = test::make_run("validation/water_shear.yaml", {"domain.cells=[8, 8, 8]", "run.time=2 us"});
   run.execute();
   const auto dir = test::scratch_dir() / "output_si";
   const io::RunFiles files = io::write_run_output(run, dir);

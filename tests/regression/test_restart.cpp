@@ -1,0 +1,128 @@
+// Checkpoint and restart (issue 5; DESIGN.md sec. 5): N steps, a checkpoint
+// and N more steps from it give the same state as 2N steps, bit for bit, at a
+// fixed thread count: populations, bodies, contact histories and the time
+// series. The quick-start suspension (lattice, Lees-Edwards shear, free
+// bodies, lubrication, repulsion, critical load and Luding friction) carries
+// every kind of state there is. SIGTERM stops a run after the step in progress
+// with a checkpoint and complete output, and the run continues from it.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+#include "tests/support/TestSupport.hpp"
+
+using namespace oobleck;
+
+namespace {
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+const std::vector<std::string> kShort = {"run={steps: 240}", "output.checkpoint_every=0", "modules.observers.every=20"};
+
+}  // namespace
+
+TEST_CASE("a restarted run continues bit for bit", "[restart]") {
+  // Two threads, so that the parallel sums must be reproducible too.
+#if defined(_OPENMP)
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(2);
+#endif
+  Run straight = test::make_run("quickstart.yaml", kShort);
+  for (int s = 0; s < 240; ++s) straight.step();
+
+  const auto checkpoint = test::scratch_dir() / "bit_for_bit.checkpoint";
+  {
+    Run first = test::make_run("quickstart.yaml", kShort);
+    for (int s = 0; s < 120; ++s) first.step();
+    first.save_checkpoint(checkpoint);
+  }
+  Run resumed = test::make_run("quickstart.yaml", kShort);
+  resumed.restore_checkpoint(checkpoint);
+  REQUIRE(resumed.simulation().clock().step == 120);
+  for (int s = 0; s < 120; ++s) resumed.step();
+
+  const Simulation& a = straight.simulation();
+  const Simulation& b = resumed.simulation();
+  const std::size_t populations = a.lattice().stride() * static_cast<std::size_t>(a.lattice().stencil().q);
+  CHECK(std::memcmp(a.lattice().current(), b.lattice().current(), populations * sizeof(double)) == 0);
+  CHECK(same_bytes(a.bodies().position, b.bodies().position));
+  CHECK(same_bytes(a.bodies().orientation, b.bodies().orientation));
+  CHECK(same_bytes(a.bodies().velocity, b.bodies().velocity));
+  CHECK(same_bytes(a.bodies().angular_momentum, b.bodies().angular_momentum));
+  CHECK(same_bytes(a.contact_store().sphere_i, b.contact_store().sphere_i));
+  const auto& ha = a.contact_store().history;
+  const auto& hb = b.contact_store().history;
+  REQUIRE(ha.size() == hb.size());
+  bool same_history = true;  // field by field: the struct has padding
+  for (std::size_t p = 0; p < ha.size(); ++p)
+    same_history = same_history && std::memcmp(ha[p].spring.data(), hb[p].spring.data(), 3 * sizeof(double)) == 0 &&
+                   std::memcmp(ha[p].roll.data(), hb[p].roll.data(), 3 * sizeof(double)) == 0 &&
+                   ha[p].engaged == hb[p].engaged;
+  CHECK(same_history);
+  CHECK(same_bytes(a.contact_store().force_normal, b.contact_store().force_normal));
+  CHECK(same_bytes(a.contact_store().force_friction, b.contact_store().force_friction));
+  CHECK(same_bytes(a.timeseries().steps(), b.timeseries().steps()));
+  for (const auto& column : a.timeseries().columns()) {
+    INFO(column.name);
+    CHECK(same_bytes(column.values, b.timeseries().find(column.name)->values));
+  }
+  // The window held real contact physics, not a trivially smooth flow.
+  CHECK(a.contact_store().size() > 0);
+  CHECK(a.timeseries().find("contacts")->values.back() > 0);
+  CHECK(std::count_if(ha.begin(), ha.end(), [](const auto& h) { return h.engaged; }) > 0);  // friction springs
+#if defined(_OPENMP)
+  omp_set_num_threads(threads);
+#endif
+}
+
+TEST_CASE("a checkpoint of another scenario is refused before any step", "[restart]") {
+  const auto checkpoint = test::scratch_dir() / "other.checkpoint";
+  {
+    Run other = test::make_run("validation/sphere_in_shear.yaml");
+    other.save_checkpoint(checkpoint);
+  }
+  const auto result =
+      test::run_oobleck("run " + test::scenario("quickstart.yaml").string() + " --out " +
+                        (test::scratch_dir() / "refused").string() + " --restart " + checkpoint.string());
+  INFO(result.output);
+  CHECK(result.status == 2);
+  CHECK(result.output.find("sphere_in_shear") != std::string::npos);
+  const auto garbage = test::write_file("garbage.checkpoint", "not a checkpoint");
+  const auto bad =
+      test::run_oobleck("run " + test::scenario("quickstart.yaml").string() + " --restart " + garbage.string());
+  CHECK(bad.status == 2);
+  CHECK(bad.output.find("is not an oobleck checkpoint") != std::string::npos);
+}
+
+TEST_CASE("SIGTERM leaves a checkpoint and whole output, and the run goes on from it", "[restart][cli]") {
+  const auto out = test::scratch_dir() / "sigterm";
+  std::filesystem::remove_all(out);
+  const std::string run = "run " + test::scenario("quickstart.yaml").string() + " --threads 1 --out " + out.string() +
+                          " --set run.strain=0.8";
+  const auto stopped = test::run_oobleck(run, "timeout --preserve-status -s TERM 2 ");
+  INFO(stopped.output);
+  REQUIRE(stopped.status == 128 + 15);
+  CHECK(stopped.output.find("stopped by signal 15") != std::string::npos);
+  REQUIRE(std::filesystem::exists(out / "quickstart.checkpoint"));
+  CHECK(std::filesystem::exists(out / "summary.json"));
+  CHECK(std::filesystem::exists(out / "quickstart.h5"));
+  for (const auto& entry : std::filesystem::directory_iterator(out))  // nothing half-written
+    CHECK(entry.path().string().find(".partial") == std::string::npos);
+
+  const auto resumed = test::run_oobleck(run + " --restart " + (out / "quickstart.checkpoint").string());
+  INFO(resumed.output);
+  CHECK(resumed.status == 0);
+  CHECK(resumed.output.find("continuing from") != std::string::npos);
+  std::ifstream summary(out / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  CHECK(text.find("\"steps\": 802") != std::string::npos);
+}

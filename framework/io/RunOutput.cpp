@@ -147,6 +147,7 @@ Json summary(const Run& run) {
   Json j = Json::object();
   j["scenario"] = run.name();
   j["steps"] = sim.clock().step;
+  j["complete"] = sim.clock().step >= sim.clock().total_steps;  // false after a signal stopped it
   j["time"] = u.to_si(sim.clock().time(), dim::time);
   j["time_unit"] = u.label(dim::time);
   if (sim.domain().sheared()) j["strain"] = std::abs(sim.domain().shear_rate()) * sim.clock().time();

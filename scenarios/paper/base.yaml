@@ -1,0 +1,51 @@
+# The paper's system (Sivadasan, Lorenz, Hoekstra & Bonn, "Shear thickening
+# of dense suspensions: the role of friction", Methods): a 96 x 64 x 96 um
+# box sheared between Lees-Edwards planes (y), spheres of mean diameter 8 um
+# (standard deviation 0.4 um) at phi = 0.56 (about 1230 of them: the paper's
+# "about 650" does not fit its own box) in water, resolved at a = 4 dx. The
+# short-range physics: lubrication below one lattice spacing, the contact
+# repulsion layer d_c = 0.001 R (eq. 1; the paper gives no c0: here the layer
+# holds c0 / (2 d_c) = 125 F_CL at half its thickness), the critical load
+# model (F_CL = 1e-10 N, sigma_0 = F_CL / (6 pi R^2) = 0.33 Pa) and Luding
+# friction with mu_s = mu_k = mu_m.
+#
+# Keys a sweep varies (tools/sweep --set KEY=v1,v2,...):
+#   modules.shape_clumps.packing.volume_fraction   phi (the paper: 0.50 .. 0.60)
+#   modules.friction_luding.mu                     mu_m (the paper: 0.01 .. 10)
+#   domain.shear_rate                              the shear rate; in the Stokes limit
+#                                                  sigma_tilde = sigma / sigma_0 is what counts, so
+#   modules.critical_load.force                    F_CL sets sigma_tilde at a fixed simulated rate
+#                                                  (sigma_tilde ~ eta_r eta_f shear_rate 6 pi R^2 / F_CL)
+# The simulated shear rate 600 /s is 1e-4 in lattice units (Re_p = 0.01):
+# strain 5 takes 50 000 fluid steps. Averages leave out the first unit of
+# strain (modules.observers.discard_strain).
+# Test: tests/regression/test_scenarios.cpp (a few steps).
+name: paper_base
+units:
+  dx: 1 um
+  tau: 1.0
+fluid:
+  viscosity: 1.002e-3 Pa s
+  density: 1000 kg/m^3
+domain:
+  cells: [96, 64, 96]
+  boundary: {x: periodic, y: lees_edwards, z: periodic}
+  shear_rate: 600 /s
+run:
+  strain: 5
+output:
+  checkpoint_every: 5000
+contacts:
+  max_substeps: 2000
+modules:
+  fluid_lbm: {initial: {flow: shear}}
+  shape_clumps:
+    radius: 4 um
+    radius_std: 0.2 um
+    packing: {volume_fraction: 0.56, gap: 0.02 um, seed: 1}
+  coupling_nt: {}
+  lubrication: {}
+  repulsion: {c0: 1.0e-16 J, thickness_relative: 0.001}
+  critical_load: {force: 1.0e-10 N}
+  friction_luding: {mu: 0.5, stiffness: 0.25 N/m}
+  observers: {every: 100, discard_strain: 1}

@@ -2,6 +2,7 @@
 # One shared library, so that the host and every plugin see one module registry.
 add_library(oobleck_framework SHARED
   bodies/Bodies.cpp
+  bodies/Snapshots.cpp
   bodies/NeighbourList.cpp
   bodies/Packing.cpp
   bodies/RigidMotion.cpp

@@ -40,6 +40,10 @@ const Schema& output_schema() {
               "fluid steps between checkpoints (<name>.checkpoint, for --restart); 0: only at the end and on "
               "SIGINT/SIGTERM. Default: a tenth of the run")
         .at_least(0);
+    s.integer("snapshot_every",
+              "fluid steps between snapshots of the bodies in /snapshots (and <name>_bodies.xdmf); 0: none. "
+              "Default: a tenth of the run")
+        .at_least(0);
     return s;
   }();
   return s;
@@ -141,6 +145,8 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
   output_directory_ =
       output.has("directory") ? std::filesystem::path(output.text("directory")) : std::filesystem::path("out") / name_;
   write_fields_ = output.boolean("fields");
+  snapshot_every_ =
+      output.has("snapshot_every") ? output.integer("snapshot_every") : std::max(1L, sim.clock().total_steps / 10);
   checkpoint_every_ =
       output.has("checkpoint_every") ? output.integer("checkpoint_every") : std::max(1L, sim.clock().total_steps / 10);
 
@@ -188,6 +194,10 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
   }
   scheduler_ = std::make_unique<Scheduler>(std::move(built));
   scheduler_->run_phase(Phase::observe, sim);  // the state at t = 0
+  if (snapshot_every_ > 0 && !sim.bodies().empty()) {
+    sim.snapshots().reserve(static_cast<std::size_t>(sim.clock().total_steps / snapshot_every_ + 2), sim.bodies());
+    sim.snapshots().record(0, sim.bodies());
+  }
 }
 
 std::string Run::resolved_config() const {
@@ -243,6 +253,8 @@ double Run::execute(const std::function<void(const Run&, double)>& progress, con
   while (!finished() && !(stop && *stop)) {
     step();
     const long step = sim_->clock().step;
+    if (snapshot_every_ > 0 && !sim_->bodies().empty() && (step % snapshot_every_ == 0 || finished()))
+      sim_->snapshots().record(step, sim_->bodies());
     if (checkpoints_ && checkpoint_every_ > 0 && step % checkpoint_every_ == 0 && !finished())
       save_checkpoint(checkpoint());
     const auto now = clock::now();

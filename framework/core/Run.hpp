@@ -75,7 +75,7 @@ class Run {
   std::filesystem::path output_directory_;
   bool write_fields_ = true;
   double progress_interval_s_ = 5.0;
-  long checkpoint_every_ = 0;
+  long checkpoint_every_ = 0, snapshot_every_ = 0;
   bool checkpoints_ = false;
   double wall_seconds_ = 0.0;
 };

@@ -14,6 +14,7 @@ void Simulation::archive(StateArchive& a) {
   bodies_.archive(a);
   contact_store_.archive(a);
   timeseries_.archive(a);
+  snapshots_.archive(a);
 }
 
 fluid::Lattice& Simulation::lattice() {

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "framework/bodies/Bodies.hpp"
+#include "framework/bodies/Snapshots.hpp"
 #include "framework/contacts/ContactStore.hpp"
 #include "framework/contacts/PairSlots.hpp"
 #include "framework/core/Clock.hpp"
@@ -32,6 +33,9 @@ class Simulation {
   /// Rigid bodies and their spheres (empty unless a module adds bodies).
   bodies::Bodies& bodies() { return bodies_; }
   const bodies::Bodies& bodies() const { return bodies_; }
+  /// The bodies at the steps output.snapshot_every picks (/snapshots in the output).
+  bodies::Snapshots& snapshots() { return snapshots_; }
+  const bodies::Snapshots& snapshots() const { return snapshots_; }
 
   /// Named results for summary.json ("validation.drag_coefficient_K"), lattice units.
   void set_result(const std::string& name, double value, Dimension dimension = dim::none);
@@ -69,6 +73,7 @@ class Simulation {
   Clock clock_;
   Timeseries timeseries_;
   bodies::Bodies bodies_;
+  bodies::Snapshots snapshots_;
   contacts::PairSlots pair_slots_;
   contacts::ContactStore contact_store_;
   std::vector<Result> results_;

@@ -129,6 +129,53 @@ void write_bodies(Hdf5File& h5, const Simulation& sim) {
   vectors("/bodies/spheres/position", b.sphere_position, dim::length);
 }
 
+/// /snapshots/<step>/: bodies (n, 3) position, velocity, angular_velocity, (n, 4) orientation; spheres
+/// (m, 3) position and offset, (m) radius and body. Returns the groups' steps and times for the XDMF.
+std::vector<XdmfFrame> write_snapshots(Hdf5File& h5, const Simulation& sim) {
+  const bodies::Snapshots& snaps = sim.snapshots();
+  const bodies::Bodies& b = sim.bodies();
+  const Units& u = sim.units();
+  const std::size_t n = snaps.bodies(), m = snaps.spheres();
+  std::vector<XdmfFrame> frames;
+  std::vector<double> flat;
+  h5.group("/snapshots");
+  for (std::size_t f = 0; f < snaps.frames(); ++f) {
+    const std::string g = "/snapshots/" + std::to_string(snaps.step(f));
+    h5.group(g + "/spheres");
+    h5.attribute(g, "time", u.to_si(static_cast<double>(snaps.step(f)), dim::time));
+    auto body_part = [&](const std::string& name, int first, int count, Dimension d) {
+      flat.resize(n * static_cast<std::size_t>(count));
+      for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < count; ++k)
+          flat[i * static_cast<std::size_t>(count) + static_cast<std::size_t>(k)] =
+              u.to_si(snaps.body(f, i)[first + k], d);
+      h5.write(g + "/" + name, flat, {n, static_cast<std::size_t>(count)});
+      h5.attribute(g + "/" + name, "unit", u.label(d));
+    };
+    body_part("position", 0, 3, dim::length);
+    body_part("orientation", 3, 4, dim::none);
+    body_part("velocity", 7, 3, dim::velocity);
+    body_part("angular_velocity", 10, 3, dim::rate);
+    std::vector<float> points(3 * m);
+    for (std::size_t s = 0; s < m; ++s)
+      for (std::size_t k = 0; k < 3; ++k)
+        points[3 * s + k] = static_cast<float>(u.to_si(snaps.sphere(f, s)[k], dim::length));
+    h5.write(g + "/spheres/position", points, {m, 3});
+    std::vector<double> radius(m), offset(3 * m);
+    std::vector<std::int64_t> owner(m);
+    for (std::size_t s = 0; s < m; ++s) {
+      radius[s] = u.to_si(snaps.sphere(f, s)[3], dim::length);
+      owner[s] = b.id[static_cast<std::size_t>(b.body[s])];
+      for (std::size_t k = 0; k < 3; ++k) offset[3 * s + k] = u.to_si(b.offset[s][static_cast<int>(k)], dim::length);
+    }
+    h5.write(g + "/spheres/radius", radius, {m});
+    h5.write(g + "/spheres/offset", offset, {m, 3});
+    h5.write(g + "/spheres/body", owner, {m});
+    frames.push_back({g, u.to_si(static_cast<double>(snaps.step(f)), dim::time)});
+  }
+  return frames;
+}
+
 void write_text(const std::filesystem::path& path, const std::string& text) {
   AtomicFile file(path);
   {
@@ -269,8 +316,9 @@ RunFiles write_run_output(const Run& run, const std::filesystem::path& directory
   std::filesystem::create_directories(directory, ec);
   if (ec) throw RunError("cannot create output directory '" + directory.string() + "': " + ec.message());
   const Simulation& sim = run.simulation();
-  RunFiles files{directory / (run.name() + ".h5"), directory / (run.name() + ".xdmf"), directory / "summary.json"};
+  RunFiles files{directory / (run.name() + ".h5"), directory / (run.name() + ".xdmf"), directory / "summary.json", {}};
   const bool fields = run.write_fields() && sim.has_lattice();
+  std::vector<XdmfFrame> frames;
   {
     AtomicFile file(files.hdf5);
     Hdf5File h5(file.temporary());
@@ -279,6 +327,7 @@ RunFiles write_run_output(const Run& run, const std::filesystem::path& directory
     if (!sim.timeseries().empty()) write_timeseries(h5, sim);
     if (fields) write_fields(h5, sim);
     if (!sim.bodies().empty()) write_bodies(h5, sim);
+    if (sim.snapshots().frames() > 0) frames = write_snapshots(h5, sim);
     h5.close();
     file.commit();
   }
@@ -290,6 +339,10 @@ RunFiles write_run_output(const Run& run, const std::filesystem::path& directory
                                        fields, sim.units().to_si(sim.clock().time(), dim::time)));
   } else {
     files.xdmf.clear();
+  }
+  if (!frames.empty()) {
+    files.bodies_xdmf = directory / (run.name() + "_bodies.xdmf");
+    write_text(files.bodies_xdmf, xdmf_snapshots(files.hdf5.filename().string(), frames, sim.snapshots().spheres()));
   }
   write_text(files.summary, summary(run).dump());
   return files;

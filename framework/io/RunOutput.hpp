@@ -1,7 +1,9 @@
 #pragma once
 // Everything a finished run leaves in its output directory (DESIGN.md sec. 5):
 //   <name>.h5     /config (resolved scenario), /units, /timeseries/*, /fields/*, /bodies/*
+//                 /snapshots/<step>/ (bodies and spheres at the output.snapshot_every steps)
 //   <name>.xdmf   sidecar so ParaView opens the fields
+//   <name>_bodies.xdmf  the snapshots as a time series of sphere points (radius, body id)
 //   summary.json  final values, units, timings
 // Each file is written under a temporary name and renamed when complete.
 #include <filesystem>
@@ -13,7 +15,7 @@ class Run;
 namespace oobleck::io {
 
 struct RunFiles {
-  std::filesystem::path hdf5, xdmf, summary;
+  std::filesystem::path hdf5, xdmf, summary, bodies_xdmf;  // bodies_xdmf: empty without snapshots
 };
 
 /// Creates `directory` and checks that files can be written there, so that a

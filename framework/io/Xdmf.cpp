@@ -30,4 +30,31 @@ std::string xdmf_fields(const std::string& hdf5_name, const std::array<int, 3>& 
   return s.str();
 }
 
+std::string xdmf_snapshots(const std::string& hdf5_name, const std::vector<XdmfFrame>& frames, std::size_t spheres) {
+  std::ostringstream s;
+  const std::string m = std::to_string(spheres);
+  s << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n"
+    << "    <Grid Name=\"bodies\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const auto& f : frames) {
+    s << "      <Grid Name=\"spheres\" GridType=\"Uniform\">\n"
+      << "        <Time Value=\"" << f.time << "\"/>\n"
+      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << m << "\"/>\n"
+      << "        <Geometry GeometryType=\"XYZ\">\n"
+      << "          <DataItem Dimensions=\"" << m << " 3\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">"
+      << hdf5_name << ":" << f.group << "/spheres/position</DataItem>\n"
+      << "        </Geometry>\n"
+      << "        <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+      << "          <DataItem Dimensions=\"" << m << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+      << hdf5_name << ":" << f.group << "/spheres/radius</DataItem>\n"
+      << "        </Attribute>\n"
+      << "        <Attribute Name=\"body\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+      << "          <DataItem Dimensions=\"" << m << "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">"
+      << hdf5_name << ":" << f.group << "/spheres/body</DataItem>\n"
+      << "        </Attribute>\n"
+      << "      </Grid>\n";
+  }
+  s << "    </Grid>\n  </Domain>\n</Xdmf>\n";
+  return s.str();
+}
+
 }  // namespace oobleck::io

@@ -15,6 +15,15 @@ struct XdmfField {
   int components;       // 1 (scalar), 3 (vector) or 6 (symmetric tensor xx xy xz yy yz zz)
 };
 
+/// One snapshot group (/snapshots/<step>) and its time.
+struct XdmfFrame {
+  std::string group;
+  double time;
+};
+/// A temporal collection of the snapshots' spheres as points, with their
+/// radius and owning body id (ParaView: Glyph with Sphere, scale by radius).
+std::string xdmf_snapshots(const std::string& hdf5_name, const std::vector<XdmfFrame>& frames, std::size_t spheres);
+
 std::string xdmf_fields(const std::string& hdf5_name, const std::array<int, 3>& cells,
                         const std::string& coordinates_dataset, const std::vector<XdmfField>& fields, double time);
 

@@ -125,4 +125,6 @@ TEST_CASE("SIGTERM leaves a checkpoint and whole output, and the run goes on fro
   std::ifstream summary(out / "summary.json");
   const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
   CHECK(text.find("\"steps\": 802") != std::string::npos);
+  CHECK(text.find("\"complete\": true") != std::string::npos);
+  CHECK(std::filesystem::exists(out / "quickstart_bodies.xdmf"));  // the snapshots, for ParaView
 }

@@ -8,6 +8,7 @@ add_subdirectory(plugin)
 add_executable(oobleck_tests
   support/main.cpp
   support/TestSupport.cpp
+  unit/test_block_average.cpp
   unit/test_bodies.cpp
   unit/test_body_file.cpp
   unit/test_config.cpp

@@ -77,8 +77,8 @@ int run(const CommandLine& cl) {
     const bool kept = std::filesystem::exists(run.checkpoint());
     throw RunError("run '" + run.name() + "' failed at step " + std::to_string(run.simulation().clock().step) + ": " +
                    e.what() +
-                   (kept ? "\nThe last checkpoint is " + run.checkpoint().string() +
-                               " (oobleck run SCENARIO --restart " + run.checkpoint().string() + ")."
+                   (kept ? "\nThe last checkpoint is " + run.checkpoint().string() + " (oobleck run " +
+                               scenario_path(cl) + " --restart " + run.checkpoint().string() + ")."
                          : std::string()));
   }
   run.save_checkpoint(run.checkpoint());

@@ -145,10 +145,11 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
   output_directory_ =
       output.has("directory") ? std::filesystem::path(output.text("directory")) : std::filesystem::path("out") / name_;
   write_fields_ = output.boolean("fields");
-  snapshot_every_ =
-      output.has("snapshot_every") ? output.integer("snapshot_every") : std::max(1L, sim.clock().total_steps / 10);
-  checkpoint_every_ =
-      output.has("checkpoint_every") ? output.integer("checkpoint_every") : std::max(1L, sim.clock().total_steps / 10);
+  auto every = [&](const char* key) {  // default: a tenth of the run
+    return output.has(key) ? output.integer(key) : std::max(1L, sim.clock().total_steps / 10);
+  };
+  snapshot_every_ = every("snapshot_every");
+  checkpoint_every_ = every("checkpoint_every");
 
   if (sim.domain().sheared()) {
     sim.units().report("shear_rate_lattice", std::abs(sim.domain().shear_rate()), std::nullopt,

@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include "framework/core/Error.hpp"
+#include "framework/io/AtomicFile.hpp"
 
 namespace oobleck {
 namespace {
@@ -36,17 +37,15 @@ StateArchive StateArchive::read(const std::filesystem::path& path) {
 }
 
 void StateArchive::write(const std::filesystem::path& path) const {
-  const std::filesystem::path temporary = path.string() + ".partial";
+  io::AtomicFile file(path);
   {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    std::ofstream out(file.temporary(), std::ios::binary | std::ios::trunc);
     out.write(kMagic.data(), static_cast<std::streamsize>(kMagic.size()));
     out.write(data_.data(), static_cast<std::streamsize>(data_.size()));
     out.close();
-    if (!out) throw RunError("cannot write the checkpoint '" + temporary.string() + "'");
+    if (!out) throw RunError("cannot write the checkpoint '" + file.temporary().string() + "'");
   }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) throw RunError("cannot rename the checkpoint to '" + path.string() + "': " + ec.message());
+  file.commit();
 }
 
 std::size_t StateArchive::peek_size(std::string_view name) const {

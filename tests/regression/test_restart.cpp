@@ -116,7 +116,7 @@ TEST_CASE("SIGTERM leaves a checkpoint and whole output, and the run goes on fro
   CHECK(std::filesystem::exists(out / "summary.json"));
   CHECK(std::filesystem::exists(out / "quickstart.h5"));
   for (const auto& entry : std::filesystem::directory_iterator(out))  // nothing half-written
-    CHECK(entry.path().string().find(".partial") == std::string::npos);
+    CHECK(entry.path().string().find(".tmp") == std::string::npos);
 
   const auto resumed = test::run_oobleck(run + " --restart " + (out / "quickstart.checkpoint").string());
   INFO(resumed.output);

@@ -17,7 +17,7 @@ modules:
   shape_clumps:
     radius: 3
     radius_std: 0.15
-    density: 4
+    density: 1
     packing: {volume_fraction: 0.2, gap: 0.1, seed: 3}
   coupling_stokes_drag: {}
   observers: {every: 50}

@@ -26,6 +26,7 @@ add_executable(oobleck_tests
   physics/test_couette.cpp
   physics/test_forcing.cpp
   physics/test_free_bodies.cpp
+  physics/test_shear_thickening.cpp
   physics/test_suspension_stress.cpp
   physics/test_friction_plugins.cpp
   physics/test_jamming.cpp

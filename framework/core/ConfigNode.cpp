@@ -220,6 +220,7 @@ double ConfigNode::convert(const Quantity& q, const Param& p, const std::string&
       fail(p.key, shown +
                       "carries a unit, but this scenario is in lattice units (units.dx is not set). Give it in lattice "
                       "units without a unit, or set units.dx.");
+    units_->note_rescaled(path(p.key), p.dimension);
     return units_->to_lattice(q.value, p.dimension);
   }
   if (p.dimension.dimensionless() || q.value == 0.0) return q.value;
@@ -229,7 +230,8 @@ double ConfigNode::convert(const Quantity& q, const Param& p, const std::string&
   if (units_->physical())
     fail(p.key, shown + "has no unit, but this scenario is in SI units (units.dx is set): write it with a unit of " +
                     p.dimension.describe() + ".");
-  return q.value;
+  units_->note_rescaled(path(p.key), p.dimension);
+  return units_->to_lattice(q.value, p.dimension);  // the identity unless Stokes-rescaled
 }
 
 double ConfigNode::real(std::string_view key) const {

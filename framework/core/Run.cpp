@@ -25,6 +25,11 @@ const Schema& run_schema() {
     s.integer("steps", "number of fluid steps").at_least(0);
     s.real("time", dim::time, "simulated time; rounded up to whole fluid steps").above(0);
     s.real("strain", dim::none, "accumulated shear strain shear_rate * t; needs domain.shear_rate").above(0);
+    s.integer("max_steps",
+              "most fluid steps for a run given by time or strain: a longer one is Stokes-rescaled, run s times "
+              "faster with every rate and force scale x s (DESIGN.md sec. 2; the report gives s and the Re_p, St "
+              "used)")
+        .at_least(1);
     s.real("progress_interval", dim::none, "seconds of wall time between progress lines").fallback("5").above(0);
     return s;
   }();
@@ -56,14 +61,21 @@ YAML::Node without_modules(const YAML::Node& root) {
   return copy;
 }
 
-long run_length(const ConfigNode& run, const Domain& domain) {
+/// The run's length in fluid steps, before rounding up to whole steps.
+double run_length(const ConfigNode& run, const Domain& domain) {
   const int given = int(run.given("steps")) + int(run.given("time")) + int(run.given("strain"));
   if (given != 1) run.fail("", "needs exactly one of steps, time or strain (" + std::to_string(given) + " given).");
-  if (run.given("steps")) return run.integer("steps");
-  if (run.given("time")) return static_cast<long>(std::ceil(run.real("time") - 1e-9));
+  if (run.given("steps")) {
+    if (run.given("max_steps"))
+      run.fail("max_steps", "bounds a run given by time or strain; this one gives its steps.");
+    return static_cast<double>(run.integer("steps"));
+  }
+  if (run.given("time")) return run.real("time");
   if (!domain.sheared()) run.fail("strain", "is given, but domain.shear_rate is 0: there is no strain to count.");
-  return static_cast<long>(std::ceil(run.real("strain") / std::abs(domain.shear_rate()) - 1e-9));
+  return run.real("strain") / std::abs(domain.shear_rate());
 }
+
+long whole_steps(double length) { return static_cast<long>(std::ceil(length - 1e-9)); }
 
 /// Configure order: a module that writes what another reads is configured
 /// first (it may create that state); cycles fall back to name order.
@@ -133,13 +145,25 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
   const ConfigNode units_node(root["units"], Units::schema(), "units", source, nullptr);
   const ConfigNode fluid_node(root["fluid"], Units::fluid_schema(), "fluid", source, nullptr);
   Units units = Units::from_config(units_node, fluid_node);
+  double steps_physical = 0.0;
+  {  // Stokes rescaling: a run longer than run.max_steps goes s times faster (Units.hpp).
+    const ConfigNode plain(without_modules(root), schema(), "", source, &units);
+    const ConfigNode run = plain.block("run");
+    steps_physical = run_length(run, Domain::from_config(plain.block("domain")));
+    if (run.given("max_steps") && whole_steps(steps_physical) > run.integer("max_steps"))
+      units.set_stokes_scale(steps_physical / static_cast<double>(run.integer("max_steps")));
+  }
   const ConfigNode top(without_modules(root), schema(), "", source, &units);
   Domain domain = Domain::from_config(top.block("domain"));
   sim_ = std::make_unique<Simulation>(std::move(units), std::move(domain));
   Simulation& sim = *sim_;
 
   const ConfigNode run = top.block("run");
-  sim.clock().total_steps = run_length(run, sim.domain());
+  sim.clock().total_steps = whole_steps(run_length(run, sim.domain()));
+  if (sim.units().stokes_rescaled())
+    sim.units().report("stokes_scale", sim.units().stokes_scale(), std::nullopt,
+                       "Stokes rescaling: the physical run needs " + std::to_string(whole_steps(steps_physical)) +
+                           " fluid steps, run.max_steps allows " + std::to_string(run.integer("max_steps")));
   progress_interval_s_ = run.real("progress_interval");
   const ConfigNode output = top.block("output");
   output_directory_ =

@@ -1,6 +1,9 @@
 #include "framework/core/Units.hpp"
 
+#include <algorithm>
+#include <array>
 #include <sstream>
+#include <stdexcept>
 
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/Error.hpp"
@@ -82,7 +85,47 @@ double integer_power(double x, int n) {
 
 double Units::scale(Dimension d) const {
   const double mass_unit = density_ * dx_ * dx_ * dx_;
-  return integer_power(dx_, d.length) * integer_power(mass_unit, d.mass) * integer_power(dt_, d.time);
+  const double plain = integer_power(dx_, d.length) * integer_power(mass_unit, d.mass) * integer_power(dt_, d.time);
+  return stokes_rescaled() ? plain / integer_power(stokes_scale_, stokes_exponent(d)) : plain;
+}
+
+void Units::set_stokes_scale(double s) {
+  if (!(s >= 1.0)) throw std::logic_error("Units::set_stokes_scale: the scale must be >= 1");
+  stokes_scale_ = s;
+  rescaled_keys_.clear();
+}
+
+int Units::stokes_exponent(Dimension d) {
+  if (d.time == 0) return 0;  // lengths, volumes and the inertial quantities mass and density
+  struct Frame {
+    Dimension d;
+    int exponent;
+  };
+  static const std::array<Frame, 13> frame{{{dim::time, -1},
+                                            {dim::rate, 1},
+                                            {dim::velocity, 1},
+                                            {dim::acceleration, 1},  // a body force per unscaled mass
+                                            {{1, 1, -1}, 1},         // momentum, of an unscaled mass
+                                            {dim::force, 1},
+                                            {dim::energy, 1},
+                                            {dim::stress, 1},
+                                            {dim::stiffness, 1},
+                                            {dim::force_density, 1},
+                                            {dim::dynamic_viscosity, 0},
+                                            {dim::kinematic_viscosity, 0},
+                                            {dim::damping, 0}}};
+  for (const auto& f : frame)
+    if (f.d == d) return f.exponent;
+  throw InputError("Stokes rescaling (run.max_steps): a quantity of dimension " + d.describe() +
+                   " has no meaning in the Stokes frame; run without run.max_steps.");
+}
+
+void Units::note_rescaled(const std::string& key, Dimension d) const {
+  const int k = stokes_exponent(d);
+  if (!stokes_rescaled() || k == 0) return;
+  const std::string line = key + (k > 0 ? " (x s)" : " (/ s)");
+  if (std::find(rescaled_keys_.begin(), rescaled_keys_.end(), line) == rescaled_keys_.end())
+    rescaled_keys_.push_back(line);
 }
 
 std::string Units::label(Dimension d) const { return physical_ ? d.si() : std::string("lattice"); }
@@ -104,6 +147,16 @@ std::string Units::describe() const {
       << " dx^2/dt (lattice), fluid density = " << density_ << " kg/m^3\n";
   else
     s << "  lattice units: dx = dt = 1, density 1, tau = " << tau_ << ", viscosity = " << viscosity_lattice() << "\n";
+  if (stokes_rescaled()) {
+    s << "  Stokes rescaling: runs s = " << stokes_scale_
+      << " times faster than the physical system (run.max_steps); rates, velocities and force scales x s, times "
+         "/ s, outputs converted back. Inertia is not rescaled: Re_p and St below are the simulated ones.\n";
+    if (!rescaled_keys_.empty()) {
+      s << "  rescaled keys:";
+      for (const auto& k : rescaled_keys_) s << " " << k << ";";
+      s << "\n";
+    }
+  }
   for (const auto& g : groups_) {
     s << "  " << g.name << " = " << g.value << "  (" << g.meaning;
     if (g.limit) s << "; limit " << *g.limit;

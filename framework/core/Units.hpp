@@ -6,6 +6,17 @@
 // (Kruger et al., The Lattice Boltzmann Method, 2017, sec. 7.2).
 // Units also keeps the report of dimensionless groups that decide the physics
 // (Mach number, lattice shear rate, ...) and warns above their limits.
+//
+// Stokes rescaling (DESIGN.md sec. 2): a scenario whose physical shear rate
+// would need more fluid steps than run.max_steps runs s times faster. In the
+// Stokes limit an overdamped suspension depends only on lengths, the
+// viscosity, the force scales and the strain, so raising every rate and
+// force scale by s at fixed viscosity (eta gamma_dot a^2 / F_CL fixed) is
+// time running s times faster: the same strain in 1/s of the steps. The
+// conversions carry the factor (to_lattice multiplies a quantity by
+// s^stokes_exponent, to_si divides it out), so inputs and outputs stay
+// physical. Inertia is not rescaled: the simulated Re_p and St are s times
+// the physical ones and must stay small.
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +50,20 @@ class Units {
   static Units lattice(double tau);
   static Units physical(double dx, double tau, double viscosity, double density);
 
+  /// Runs s >= 1 times faster than the physical system (Stokes rescaling).
+  void set_stokes_scale(double s);
+  double stokes_scale() const { return stokes_scale_; }
+  bool stokes_rescaled() const { return stokes_scale_ != 1.0; }
+  /// The power of s by which a quantity of dimension d is raised: -1 for a
+  /// time, +1 for rates, velocities, forces, energies, stresses,
+  /// stiffnesses and body-force densities, 0 for lengths, viscosities,
+  /// dashpots and the inertial quantities (mass, density). InputError for a
+  /// dimension without a Stokes-frame meaning.
+  static int stokes_exponent(Dimension d);
+  /// Records that a scenario key was rescaled, for the report.
+  void note_rescaled(const std::string& key, Dimension d) const;
+  const std::vector<std::string>& rescaled_keys() const { return rescaled_keys_; }
+
   bool physical() const { return physical_; }
   double dx() const { return dx_; }  // m per lattice spacing (1 in lattice units)
   double dt() const { return dt_; }  // s per fluid step (1 in lattice units)
@@ -64,6 +89,9 @@ class Units {
 
   bool physical_ = false;
   double dx_ = 1.0, dt_ = 1.0, tau_ = 1.0;
+  double stokes_scale_ = 1.0;
+  mutable std::vector<std::string> rescaled_keys_;  // "modules.critical_load.force (x s)"
+
   double density_ = 1.0;  // kg/m^3: mass unit is density * dx^3
   double mach_limit_ = 0.1;
   std::vector<DimensionlessGroup> groups_;

@@ -209,7 +209,16 @@ Json summary(const Run& run) {
   units["dt"] = u.dt();
   units["tau"] = u.tau();
   units["viscosity_lattice"] = u.viscosity_lattice();
-  if (sim.domain().sheared()) units["shear_rate_lattice"] = std::abs(sim.domain().shear_rate());
+  if (sim.domain().sheared()) {
+    units["shear_rate_lattice"] = std::abs(sim.domain().shear_rate());
+    units["shear_rate"] = u.to_si(std::abs(sim.domain().shear_rate()), dim::rate);  // the physical one
+  }
+  units["stokes_scale"] = u.stokes_scale();
+  if (u.stokes_rescaled()) {
+    Json::Array keys;
+    for (const auto& k : u.rescaled_keys()) keys.emplace_back(k);
+    units["stokes_rescaled_keys"] = std::move(keys);
+  }
   Json::Array warnings;
   for (const auto& g : u.groups()) {
     j["dimensionless"][g.name] = g.value;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 #include "framework/contacts/Coordination.hpp"
 #include "framework/core/ConfigNode.hpp"
@@ -58,10 +59,14 @@ void Observers::configure(const ConfigNode& own, Simulation& sim) {
           ? static_cast<long>(std::ceil(own.real("discard_strain") / rate))
           : static_cast<long>(std::ceil(own.real("discard_fraction") * static_cast<double>(clock.total_steps)));
   sim.timeseries().set_steady_start(start);
-  if (sim.domain().sheared() && !sim.bodies().empty() && sim.has_lattice()) {
-    const double a = sim.bodies().mean_equivalent_radius();
-    sim.units().report("Re_p", rate * a * a / sim.units().viscosity_lattice(), 0.1,
-                       "particle Reynolds number shear_rate a^2 / nu");
+  if (sim.domain().sheared() && !sim.bodies().empty()) {  // the simulated ones (Units.hpp: Stokes rescaling)
+    const bodies::Bodies& b = sim.bodies();
+    const double a = b.mean_equivalent_radius(), nu = sim.units().viscosity_lattice();  // rho_f = 1
+    const double density =
+        std::accumulate(b.mass.begin(), b.mass.end(), 0.0) / std::accumulate(b.volume.begin(), b.volume.end(), 0.0);
+    if (sim.has_lattice())
+      sim.units().report("Re_p", rate * a * a / nu, 0.1, "particle Reynolds number rho_f shear_rate a^2 / eta_f");
+    sim.units().report("St", density * rate * a * a / nu, 0.1, "Stokes number rho_p shear_rate a^2 / eta_f");
   }
   fluid_ = sim.has_lattice();
   bodies_ = !sim.bodies().empty();

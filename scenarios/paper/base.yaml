@@ -12,13 +12,15 @@
 # Keys a sweep varies (tools/sweep --set KEY=v1,v2,...):
 #   modules.shape_clumps.packing.volume_fraction   phi (the paper: 0.50 .. 0.60)
 #   modules.friction_luding.mu                     mu_m (the paper: 0.01 .. 10)
-#   domain.shear_rate                              the shear rate; in the Stokes limit
-#                                                  sigma_tilde = sigma / sigma_0 is what counts, so
-#   modules.critical_load.force                    F_CL sets sigma_tilde at a fixed simulated rate
-#                                                  (sigma_tilde ~ eta_r eta_f shear_rate 6 pi R^2 / F_CL)
-# The simulated shear rate 600 /s is 1e-4 in lattice units (Re_p = 0.01):
-# strain 5 takes 50 000 fluid steps. Averages leave out the first unit of
-# strain (modules.observers.discard_strain).
+#   domain.shear_rate                              the physical shear rate, 1 .. 1000 /s: it sets
+#                                                  sigma_tilde = sigma / sigma_0 (about 0.1 .. 100 at phi = 0.56)
+# run.max_steps bounds every run to 50 100 fluid steps (strain 5 at 600 /s,
+# 1e-4 per step, Re_p = 0.01): a slower physical rate is Stokes-rescaled, run
+# at 600 /s with F_CL, c0 and the friction stiffness raised alike, so that
+# eta gamma_dot a^2 / F_CL is the physical one (DESIGN.md sec. 2); its
+# outputs are converted back and its report gives the scale. Sweeping
+# modules.critical_load.force at a fixed rate reaches the same sigma_tilde.
+# Averages leave out the first unit of strain (modules.observers.discard_strain).
 # Test: tests/regression/test_scenarios.cpp (a few steps).
 name: paper_base
 units:
@@ -33,6 +35,7 @@ domain:
   shear_rate: 600 /s
 run:
   strain: 5
+  max_steps: 50100
 output:
   checkpoint_every: 5000
 contacts:

@@ -6,7 +6,8 @@
 # Contacts and lubrication act between the spheres of different clumps; Z
 # counts them summed over each clump's spheres.
 #
-# Keys a sweep varies: as in base.yaml (phi, mu_m, shear rate or F_CL), and
+# Keys a sweep varies: as in base.yaml (phi, mu_m, the physical shear rate
+# 1 .. 1000 /s, Stokes-rescaled to at most run.max_steps, or F_CL), and
 # the shape: modules.shape_clumps.clump.spheres, .size_spread, .compactness.
 # Test: tests/regression/test_scenarios.cpp (a few steps).
 name: paper_cornstarch
@@ -22,6 +23,7 @@ domain:
   shear_rate: 600 /s
 run:
   strain: 5
+  max_steps: 50100
 output:
   checkpoint_every: 5000
 contacts:

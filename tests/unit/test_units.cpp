@@ -41,3 +41,26 @@ TEST_CASE("the report warns above a group's limit", "[units]") {
   CHECK(u.groups().front().exceeded());
   CHECK_THAT(u.describe(), Catch::Contains("WARNING"));
 }
+
+TEST_CASE("the Stokes frame scales rates and force scales by s and leaves viscosity and inertia", "[units]") {
+  // Stokes rescaling (DESIGN.md sec. 2): at fixed viscosity the overdamped dynamics at s times the rate with s
+  // times the force scales is the physical one with time running s times faster.
+  const Units plain = Units::physical(1e-6, 1.0, 1e-3, 1000.0);
+  Units fast = plain;
+  fast.set_stokes_scale(50.0);
+  for (const Dimension d : {dim::rate, dim::velocity, dim::force, dim::energy, dim::stress, dim::stiffness,
+                            dim::force_density, dim::acceleration})
+    CHECK(fast.to_lattice(2.0, d) == Approx(50.0 * plain.to_lattice(2.0, d)).epsilon(1e-14));
+  CHECK(fast.to_lattice(2.0, dim::time) == Approx(plain.to_lattice(2.0, dim::time) / 50.0).epsilon(1e-14));
+  for (const Dimension d : {dim::length, dim::mass, dim::density, dim::dynamic_viscosity, dim::kinematic_viscosity,
+                            dim::damping, dim::none})
+    CHECK(fast.to_lattice(2.0, d) == Approx(plain.to_lattice(2.0, d)).epsilon(1e-14));
+  // The invariants: eta gamma_dot a^2 / F_CL and the strain gamma_dot t.
+  const double a = fast.to_lattice(4e-6, dim::length), eta = fast.to_lattice(1e-3, dim::dynamic_viscosity);
+  CHECK(eta * fast.to_lattice(10.0, dim::rate) * a * a / fast.to_lattice(1e-10, dim::force) ==
+        Approx(eta * plain.to_lattice(10.0, dim::rate) * a * a / plain.to_lattice(1e-10, dim::force)));
+  CHECK(fast.to_lattice(10.0, dim::rate) * fast.to_lattice(0.3, dim::time) == Approx(3.0));
+  CHECK(fast.to_si(fast.to_lattice(3.7, dim::stress), dim::stress) == Approx(3.7).epsilon(1e-14));
+  // A dimension without a meaning in the frame is refused.
+  CHECK_THROWS_WITH(Units::stokes_exponent(Dimension{-2, 1, -1}), Catch::Contains("run.max_steps"));
+}

@@ -27,6 +27,7 @@ add_library(oobleck_framework SHARED
   core/Units.cpp
   fluid/Boundaries.cpp
   fluid/Fields.cpp
+  fluid/VelocitySamples.cpp
   fluid/Lattice.cpp
   fluid/SolidCoverage.cpp
   fluid/StreamCollide.cpp

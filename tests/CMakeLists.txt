@@ -57,8 +57,11 @@ add_dependencies(oobleck_tests oobleck probe_plugin clash_plugin abi_mismatch_pl
 catch_discover_tests(oobleck_tests TEST_SPEC "~[slow]" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 catch_discover_tests(oobleck_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " PROPERTIES LABELS slow)
 
-# The Python tools end to end (tools/sweep, tools/rheology).
+# The Python tools end to end (tools/sweep, tools/rheology, tools/speed_accuracy).
 add_test(NAME "tools: a sweep collects its runs and tools/rheology draws the paper's figures"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties("tools: a sweep collects its runs and tools/rheology draws the paper's figures"
                      PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+add_test(NAME "tools: speed_accuracy charts error against wall time"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_speed_accuracy.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties("tools: speed_accuracy charts error against wall time" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")

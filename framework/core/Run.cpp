@@ -49,6 +49,11 @@ const Schema& output_schema() {
               "fluid steps between snapshots of the bodies in /snapshots (and <name>_bodies.xdmf); 0: none. "
               "Default: a tenth of the run")
         .at_least(0);
+    s.integer("snapshot_fluid_stride",
+              "add the fluid velocity at every N-th cell along each axis to the snapshots (<name>_fluid.xdmf); 0: "
+              "none")
+        .fallback("0")
+        .at_least(0);
     return s;
   }();
   return s;
@@ -173,6 +178,7 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
     return output.has(key) ? output.integer(key) : std::max(1L, sim.clock().total_steps / 10);
   };
   snapshot_every_ = every("snapshot_every");
+  const int fluid_stride = static_cast<int>(output.integer("snapshot_fluid_stride"));
   checkpoint_every_ = every("checkpoint_every");
 
   if (sim.domain().sheared()) {
@@ -219,10 +225,22 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
   }
   scheduler_ = std::make_unique<Scheduler>(std::move(built));
   scheduler_->run_phase(Phase::observe, sim);  // the state at t = 0
-  if (snapshot_every_ > 0 && !sim.bodies().empty()) {
-    sim.snapshots().reserve(static_cast<std::size_t>(sim.clock().total_steps / snapshot_every_ + 2), sim.bodies());
-    sim.snapshots().record(0, sim.bodies());
+  if (!sim.timeseries().empty()) scheduler_->declare_timings(sim.timeseries());
+  if (fluid_stride > 0 && !sim.has_lattice())
+    output.fail("snapshot_fluid_stride", "= " + std::to_string(fluid_stride) +
+                                             " asks for fluid snapshots, but the scenario has no fluid module.");
+  if (snapshot_every_ > 0) {
+    const auto frames = static_cast<std::size_t>(sim.clock().total_steps / snapshot_every_ + 2);
+    if (!sim.bodies().empty()) sim.snapshots().reserve(frames, sim.bodies());
+    if (fluid_stride > 0) sim.fluid_samples().reserve(frames, sim.lattice(), fluid_stride);
+    record_snapshot();
   }
+}
+
+void Run::record_snapshot() {
+  Simulation& sim = *sim_;
+  if (!sim.bodies().empty()) sim.snapshots().record(sim.clock().step, sim.bodies());
+  if (sim.fluid_samples().enabled()) sim.fluid_samples().record(sim.clock().step, sim.lattice());
 }
 
 std::string Run::resolved_config() const {
@@ -278,8 +296,7 @@ double Run::execute(const std::function<void(const Run&, double)>& progress, con
   while (!finished() && !(stop && *stop)) {
     step();
     const long step = sim_->clock().step;
-    if (snapshot_every_ > 0 && !sim_->bodies().empty() && (step % snapshot_every_ == 0 || finished()))
-      sim_->snapshots().record(step, sim_->bodies());
+    if (snapshot_every_ > 0 && (step % snapshot_every_ == 0 || finished())) record_snapshot();
     if (checkpoints_ && checkpoint_every_ > 0 && step % checkpoint_every_ == 0 && !finished())
       save_checkpoint(checkpoint());
     const auto now = clock::now();

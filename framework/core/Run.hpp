@@ -67,6 +67,9 @@ class Run {
   double progress_interval_s() const { return progress_interval_s_; }
 
  private:
+  /// Bodies and, where asked, the fluid subsample at the current step.
+  void record_snapshot();
+
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<Scheduler> scheduler_;
   YAML::Node resolved_;

@@ -7,6 +7,7 @@
 
 #include "framework/core/Error.hpp"
 #include "framework/core/Simulation.hpp"
+#include "framework/core/Timeseries.hpp"
 
 namespace oobleck {
 namespace {
@@ -104,7 +105,33 @@ void Scheduler::step(Simulation& sim) {
   }
   ++sim.clock().step;
   run_phase(Phase::observe, sim);
+  record_timings(sim);
   run_phase(Phase::checkpoint, sim);
+}
+
+void Scheduler::declare_timings(Timeseries& series) {
+  timing_columns_.clear();
+  for (std::size_t p = 0; p < kPhases; ++p)
+    for (std::size_t i : pipeline_[p]) {
+      const std::string where = std::string(phase_name(kAllPhases[p])) + "." + std::string(modules_[i]->name());
+      const int column = series.declare("wall_time." + where, dim::none,
+                                        "wall seconds per fluid step in " + where + " since the previous row");
+      timing_columns_.push_back({i, p, column, seconds_[i][p]});
+    }
+  timed_since_ = series.empty() ? 0 : series.steps().back();
+}
+
+void Scheduler::record_timings(Simulation& sim) {
+  Timeseries& series = sim.timeseries();
+  const long step = sim.clock().step;
+  if (timing_columns_.empty() || series.empty() || series.steps().back() != step) return;
+  const double steps = static_cast<double>(std::max(1L, step - timed_since_));
+  for (auto& t : timing_columns_) {
+    const double now = seconds_[t.module][t.phase];
+    series.record(t.column, step, (now - t.seconds_before) / steps);
+    t.seconds_before = now;
+  }
+  timed_since_ = step;
 }
 
 std::string Scheduler::describe() const {

@@ -14,6 +14,7 @@
 namespace oobleck {
 
 class Simulation;
+class Timeseries;
 
 class Scheduler {
  public:
@@ -38,6 +39,10 @@ class Scheduler {
     long calls;
   };
   std::vector<Timing> timings() const;
+  /// Adds to `series` one column per (phase, module), "wall_time.<phase>.<module>":
+  /// the wall seconds per fluid step spent there since the previous observation,
+  /// recorded at every step the observers record (a row at the current step).
+  void declare_timings(Timeseries& series);
   const std::vector<std::unique_ptr<Module>>& modules() const { return modules_; }
 
  private:
@@ -47,6 +52,14 @@ class Scheduler {
   std::array<std::vector<std::size_t>, kPhases> pipeline_;  // module indices per phase, in run order
   std::vector<std::array<double, kPhases>> seconds_;
   std::vector<std::array<long, kPhases>> calls_;
+  struct TimingColumn {
+    std::size_t module, phase;
+    int column;
+    double seconds_before;  // at the previous observation
+  };
+  std::vector<TimingColumn> timing_columns_;
+  long timed_since_ = 0;  // step of the previous observation
+  void record_timings(Simulation& sim);
   bool has_substeps_ = false;
 };
 

@@ -15,6 +15,7 @@ void Simulation::archive(StateArchive& a) {
   contact_store_.archive(a);
   timeseries_.archive(a);
   snapshots_.archive(a);
+  fluid_samples_.archive(a);
 }
 
 fluid::Lattice& Simulation::lattice() {

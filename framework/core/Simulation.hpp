@@ -15,6 +15,7 @@
 #include "framework/core/Timeseries.hpp"
 #include "framework/core/Units.hpp"
 #include "framework/fluid/Lattice.hpp"
+#include "framework/fluid/VelocitySamples.hpp"
 
 namespace oobleck {
 
@@ -36,6 +37,9 @@ class Simulation {
   /// The bodies at the steps output.snapshot_every picks (/snapshots in the output).
   bodies::Snapshots& snapshots() { return snapshots_; }
   const bodies::Snapshots& snapshots() const { return snapshots_; }
+  /// The fluid velocity subsampled at the same steps (output.snapshot_fluid_stride).
+  fluid::VelocitySamples& fluid_samples() { return fluid_samples_; }
+  const fluid::VelocitySamples& fluid_samples() const { return fluid_samples_; }
 
   /// Named results for summary.json ("validation.drag_coefficient_K"), lattice units.
   void set_result(const std::string& name, double value, Dimension dimension = dim::none);
@@ -74,6 +78,7 @@ class Simulation {
   Timeseries timeseries_;
   bodies::Bodies bodies_;
   bodies::Snapshots snapshots_;
+  fluid::VelocitySamples fluid_samples_;
   contacts::PairSlots pair_slots_;
   contacts::ContactStore contact_store_;
   std::vector<Result> results_;

@@ -81,7 +81,14 @@ void Hdf5File::write_text(const std::string& path, const std::string& text) {
   if (H5Dwrite(set.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.c_str()) < 0) fail("cannot write " + path);
 }
 
+void Hdf5File::drop_attribute(const std::string& path, const std::string& name) {
+  if (H5Aexists_by_name(file_, path.c_str(), name.c_str(), H5P_DEFAULT) > 0 &&
+      H5Adelete_by_name(file_, path.c_str(), name.c_str(), H5P_DEFAULT) < 0)
+    fail("cannot replace attribute " + path + "@" + name);
+}
+
 void Hdf5File::attribute(const std::string& path, const std::string& name, double value) {
+  drop_attribute(path, name);
   Handle space{H5Screate(H5S_SCALAR), H5Sclose};
   Handle attr{H5Acreate_by_name(file_, path.c_str(), name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT,
                                 H5P_DEFAULT, H5P_DEFAULT),
@@ -91,6 +98,7 @@ void Hdf5File::attribute(const std::string& path, const std::string& name, doubl
 }
 
 void Hdf5File::attribute(const std::string& path, const std::string& name, const std::string& value) {
+  drop_attribute(path, name);
   Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
   H5Tset_size(type.id, value.size() + 1);
   H5Tset_cset(type.id, H5T_CSET_UTF8);

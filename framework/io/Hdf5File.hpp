@@ -26,7 +26,7 @@ class Hdf5File {
   void write(const std::string& path, std::span<const float> data, const std::vector<std::size_t>& dims);
   void write(const std::string& path, std::span<const std::int64_t> data, const std::vector<std::size_t>& dims);
   void write_text(const std::string& path, const std::string& text);
-  /// Attributes on an existing group or dataset.
+  /// Attributes on an existing group or dataset; one of the same name is replaced.
   void attribute(const std::string& path, const std::string& name, double value);
   void attribute(const std::string& path, const std::string& name, const std::string& value);
 
@@ -34,6 +34,7 @@ class Hdf5File {
   void close();
 
  private:
+  void drop_attribute(const std::string& path, const std::string& name);
   void write_raw(const std::string& path, hid_t type, const void* data, const std::vector<std::size_t>& dims);
   [[noreturn]] void fail(const std::string& what) const;
 

@@ -176,6 +176,50 @@ std::vector<XdmfFrame> write_snapshots(Hdf5File& h5, const Simulation& sim) {
   return frames;
 }
 
+/// /snapshots/<step>/fluid/velocity, (px, py, pz, 3) with z fastest like /fields, on the sample points
+/// /snapshots/fluid_coordinates. Returns the frames for the XDMF.
+std::vector<XdmfFrame> write_fluid_samples(Hdf5File& h5, const Simulation& sim) {
+  const fluid::VelocitySamples& samples = sim.fluid_samples();
+  const Units& u = sim.units();
+  const auto [px, py, pz] = samples.points();
+  const std::size_t points = static_cast<std::size_t>(px) * static_cast<std::size_t>(py) * static_cast<std::size_t>(pz);
+  const std::vector<std::size_t> dims{static_cast<std::size_t>(px), static_cast<std::size_t>(py),
+                                      static_cast<std::size_t>(pz), 3};
+  auto out_index = [&](int i, int j, int k) {
+    return 3 * ((static_cast<std::size_t>(i) * static_cast<std::size_t>(py) + static_cast<std::size_t>(j)) *
+                    static_cast<std::size_t>(pz) +
+                static_cast<std::size_t>(k));
+  };
+  h5.group("/snapshots");
+  std::vector<float> xyz(3 * points);
+  for (int i = 0; i < px; ++i)
+    for (int j = 0; j < py; ++j)
+      for (int k = 0; k < pz; ++k) {
+        const int c[3] = {samples.cell(i), samples.cell(j), samples.cell(k)};
+        for (std::size_t d = 0; d < 3; ++d)
+          xyz[out_index(i, j, k) + d] = static_cast<float>(u.to_si(c[d] + 0.5, dim::length));
+      }
+  h5.write("/snapshots/fluid_coordinates", xyz, dims);
+  h5.attribute("/snapshots/fluid_coordinates", "unit", u.label(dim::length));
+  std::vector<XdmfFrame> frames;
+  std::vector<double> velocity(3 * points);
+  for (std::size_t f = 0; f < samples.frames(); ++f) {
+    const std::string g = "/snapshots/" + std::to_string(samples.step(f));
+    h5.group(g + "/fluid");
+    h5.attribute(g, "time", u.to_si(static_cast<double>(samples.step(f)), dim::time));
+    for (int i = 0; i < px; ++i)
+      for (int j = 0; j < py; ++j)
+        for (int k = 0; k < pz; ++k)
+          for (std::size_t d = 0; d < 3; ++d)
+            velocity[out_index(i, j, k) + d] = u.to_si(samples.velocity(f, i, j, k)[d], dim::velocity);
+    h5.write(g + "/fluid/velocity", velocity, dims);
+    h5.attribute(g + "/fluid/velocity", "unit", u.label(dim::velocity));
+    h5.attribute(g + "/fluid", "stride", static_cast<double>(samples.stride()));
+    frames.push_back({g, u.to_si(static_cast<double>(samples.step(f)), dim::time)});
+  }
+  return frames;
+}
+
 void write_text(const std::filesystem::path& path, const std::string& text) {
   AtomicFile file(path);
   {
@@ -327,7 +371,7 @@ RunFiles write_run_output(const Run& run, const std::filesystem::path& directory
   const Simulation& sim = run.simulation();
   RunFiles files{directory / (run.name() + ".h5"), directory / (run.name() + ".xdmf"), directory / "summary.json", {}};
   const bool fields = run.write_fields() && sim.has_lattice();
-  std::vector<XdmfFrame> frames;
+  std::vector<XdmfFrame> frames, fluid_frames;
   {
     AtomicFile file(files.hdf5);
     Hdf5File h5(file.temporary());
@@ -337,6 +381,7 @@ RunFiles write_run_output(const Run& run, const std::filesystem::path& directory
     if (fields) write_fields(h5, sim);
     if (!sim.bodies().empty()) write_bodies(h5, sim);
     if (sim.snapshots().frames() > 0) frames = write_snapshots(h5, sim);
+    if (sim.fluid_samples().frames() > 0) fluid_frames = write_fluid_samples(h5, sim);
     h5.close();
     file.commit();
   }
@@ -352,6 +397,11 @@ RunFiles write_run_output(const Run& run, const std::filesystem::path& directory
   if (!frames.empty()) {
     files.bodies_xdmf = directory / (run.name() + "_bodies.xdmf");
     write_text(files.bodies_xdmf, xdmf_snapshots(files.hdf5.filename().string(), frames, sim.snapshots().spheres()));
+  }
+  if (!fluid_frames.empty()) {
+    files.fluid_xdmf = directory / (run.name() + "_fluid.xdmf");
+    write_text(files.fluid_xdmf, xdmf_fluid_snapshots(files.hdf5.filename().string(), fluid_frames,
+                                                      sim.fluid_samples().points(), "/snapshots/fluid_coordinates"));
   }
   write_text(files.summary, summary(run).dump());
   return files;

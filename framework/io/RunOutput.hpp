@@ -15,7 +15,7 @@ class Run;
 namespace oobleck::io {
 
 struct RunFiles {
-  std::filesystem::path hdf5, xdmf, summary, bodies_xdmf;  // bodies_xdmf: empty without snapshots
+  std::filesystem::path hdf5, xdmf, summary, bodies_xdmf, fluid_xdmf;  // the last two: empty without snapshots
 };
 
 /// Creates `directory` and checks that files can be written there, so that a

@@ -23,6 +23,10 @@ struct XdmfFrame {
 /// A temporal collection of the snapshots' spheres as points, with their
 /// radius and owning body id (ParaView: Glyph with Sphere, scale by radius).
 std::string xdmf_snapshots(const std::string& hdf5_name, const std::vector<XdmfFrame>& frames, std::size_t spheres);
+/// A temporal collection of the snapshots' fluid subsamples (<group>/fluid/velocity)
+/// on the sample points stored at `coordinates_dataset`.
+std::string xdmf_fluid_snapshots(const std::string& hdf5_name, const std::vector<XdmfFrame>& frames,
+                                 const std::array<int, 3>& points, const std::string& coordinates_dataset);
 
 std::string xdmf_fields(const std::string& hdf5_name, const std::array<int, 3>& cells,
                         const std::string& coordinates_dataset, const std::vector<XdmfField>& fields, double time);

@@ -72,6 +72,7 @@ TEST_CASE("a restarted run continues bit for bit", "[restart]") {
   CHECK(same_bytes(a.contact_store().force_friction, b.contact_store().force_friction));
   CHECK(same_bytes(a.timeseries().steps(), b.timeseries().steps()));
   for (const auto& column : a.timeseries().columns()) {
+    if (column.name.starts_with("wall_time.")) continue;  // the one thing that may differ
     INFO(column.name);
     CHECK(same_bytes(column.values, b.timeseries().find(column.name)->values));
   }

@@ -96,6 +96,41 @@ TEST_CASE("a run writes HDF5, XDMF and summary.json in the documented layout", "
                           Catch::Contains("\"wall_time_s\"") && Catch::Contains("\"shear_rate_lattice\""));
 }
 
+TEST_CASE("snapshots carry a subsample of the fluid velocity and its ParaView sidecar", "[io]") {
+  // 6 x 8 x 4 cells at stride 2: samples at cells 1, 3, 5 (x), 1, 3, 5, 7 (y), 1, 3 (z).
+  Run run = test::make_run(
+      "validation/lees_edwards_couette.yaml",
+      {"domain.cells=[6, 8, 4]", "run.steps=20", "output.snapshot_every=10", "output.snapshot_fluid_stride=2"});
+  run.execute();
+  const auto dir = test::scratch_dir() / "fluid_snapshots";
+  std::filesystem::remove_all(dir);
+  const io::RunFiles files = io::write_run_output(run, dir);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(files.hdf5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  for (const char* frame :
+       {"/snapshots/0/fluid/velocity", "/snapshots/10/fluid/velocity", "/snapshots/20/fluid/velocity"})
+    CHECK(dims_of(f, frame) == std::vector<hsize_t>{3, 4, 2, 3});
+  // The last frame is the final field at the sampled cells.
+  const auto v = read_doubles(f, "/snapshots/20/fluid/velocity", 3 * 4 * 2 * 3);
+  const test::Fields fl = test::fields(run);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 2; ++k)
+        for (int d = 0; d < 3; ++d)
+          CHECK(v[static_cast<std::size_t>(((i * 4 + j) * 2 + k) * 3 + d)] == fl.u(1 + 2 * i, 1 + 2 * j, 1 + 2 * k)[d]);
+  H5Fclose(f);
+  REQUIRE_FALSE(files.fluid_xdmf.empty());
+  const std::string xdmf = slurp(files.fluid_xdmf);
+  CHECK_THAT(xdmf, Catch::Contains("CollectionType=\"Temporal\"") && Catch::Contains("Dimensions=\"3 4 2 3\"") &&
+                       Catch::Contains("/snapshots/10/fluid/velocity") &&
+                       Catch::Contains("/snapshots/fluid_coordinates"));
+
+  // Asking for fluid snapshots of a scene without a fluid is an input error.
+  CHECK_THROWS_WITH(test::make_run("stokes_drag_shear.yaml", {"output.snapshot_fluid_stride=4"}),
+                    Catch::Contains("output.snapshot_fluid_stride") && Catch::Contains("no fluid module"));
+}
+
 TEST_CASE("SI scenarios write SI values with their units", "[io]") {
   Run run = test::make_run("validation/water_shear.yaml", {"domain.cells=[8, 8, 8]", "run.time=2 us"});
   run.execute();

@@ -1,0 +1,48 @@
+#include "framework/fluid/VelocitySamples.hpp"
+
+#include "framework/core/StateArchive.hpp"
+#include "framework/fluid/Fields.hpp"
+
+namespace oobleck::fluid {
+
+void VelocitySamples::reserve(std::size_t frames, const Lattice& lattice, int stride) {
+  stride_ = stride;
+  if (stride_ <= 0) return;
+  for (int a = 0; a < 3; ++a) points_[a] = (lattice.cells()[a] - stride_ / 2 + stride_ - 1) / stride_;
+  steps_.reserve(frames);
+  values_.reserve(frames * per_frame());
+}
+
+void VelocitySamples::record(long step, const Lattice& lattice) {
+  if (!enabled()) return;
+  steps_.push_back(step);
+  const std::size_t first = values_.size();
+  values_.resize(first + per_frame());  // within the reserved room
+  double* out = values_.data() + first;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < points_[2]; ++k)
+    for (int j = 0; j < points_[1]; ++j)
+      for (int i = 0; i < points_[0]; ++i) {
+        double rho = 0.0;
+        Eigen::Vector3d u;
+        cell_state(lattice, lattice.index(cell(i), cell(j), cell(k)), rho, u);
+        double* v = out + 3 * (static_cast<std::size_t>(i) +
+                               static_cast<std::size_t>(points_[0]) *
+                                   (static_cast<std::size_t>(j) + static_cast<std::size_t>(points_[1]) * k));
+        v[0] = u.x(), v[1] = u.y(), v[2] = u.z();
+      }
+}
+
+const double* VelocitySamples::velocity(std::size_t frame, int i, int j, int k) const {
+  return values_.data() + frame * per_frame() +
+         3 * (static_cast<std::size_t>(i) +
+              static_cast<std::size_t>(points_[0]) *
+                  (static_cast<std::size_t>(j) + static_cast<std::size_t>(points_[1]) * static_cast<std::size_t>(k)));
+}
+
+void VelocitySamples::archive(StateArchive& a) {
+  a.vector("fluid_samples.steps", steps_);
+  a.vector("fluid_samples.velocity", values_);
+}
+
+}  // namespace oobleck::fluid

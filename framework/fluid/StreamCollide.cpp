@@ -49,7 +49,8 @@ void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
   SolidCoverage* coverage = lat.solid();
 
   // Per-cell solid inputs and outputs (SolidCoverage.hpp), as packs or single cells.
-  // B = min(sum B_s, 1) and the mean solid velocity sum B_s u_s / sum B_s (0 in pure fluid).
+  // B = min(sum B_s, 1) and the mean solid velocity sum B_s u_s / sum B_s (0 in pure fluid);
+  // returns 1 / sum B_s (1 in pure fluid).
   auto load_solid = [&](auto& cell, std::ptrdiff_t i) {
     using T = std::remove_reference_t<decltype(cell.weight)>;
     const T total = load<T>(coverage->weight() + i);
@@ -58,12 +59,15 @@ void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
     cell.ux = load<T>(coverage->weighted_velocity(0) + i) * inverse;
     cell.uy = load<T>(coverage->weighted_velocity(1) + i) * inverse;
     cell.uz = load<T>(coverage->weighted_velocity(2) + i) * inverse;
+    return inverse;
   };
-  auto store_solid = [&](const auto& cell, std::ptrdiff_t i) {
-    store(coverage->force(0) + i, cell.fx);
-    store(coverage->force(1) + i, cell.fy);
-    store(coverage->force(2) + i, cell.fz);
-    store(coverage->density() + i, cell.rho);
+  // The shares G = F / sum B_s + K u_mean and K = k rho (k = 2 for SC3, else 1).
+  auto store_solid = [&](const auto& cell, const auto& inverse, std::ptrdiff_t i) {
+    const auto rate = (Solid == 3 ? 2.0 : 1.0) * cell.rho;
+    store(coverage->share(0) + i, cell.fx * inverse + rate * cell.ux);
+    store(coverage->share(1) + i, cell.fy * inverse + rate * cell.uy);
+    store(coverage->share(2) + i, cell.fz * inverse + rate * cell.uz);
+    store(coverage->share_rate() + i, rate);
   };
 
   // A pack or a single cell; the solid term only where some cell is covered.
@@ -71,9 +75,9 @@ void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
     using T = std::remove_pointer_t<decltype(f)>;
     if (!covered) return collide_trt<S, Forced>(f, r, fx, fy, fz);
     SolidCell<T> cell;
-    load_solid(cell, i);
+    const T inverse = load_solid(cell, i);
     collide_trt<S, Forced, Solid>(f, r, fx, fy, fz, &cell);
-    store_solid(cell, i);
+    store_solid(cell, inverse, i);
   };
 
   // Periodic x, written while the values are in registers: populations

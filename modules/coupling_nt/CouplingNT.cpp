@@ -119,7 +119,9 @@ void CouplingNT::map_bodies(Simulation& sim) {
     std::vector<Eigen::Vector3d>& centres = scratch_[static_cast<std::size_t>(me)];
     // Static: which thread maps a body, and so the order in which bodies sharing
     // a cell add to it, must not change from run to run (restarts are bit for bit).
-#pragma omp for schedule(static)
+    // Dealt out one at a time: bodies next to a y face map an image too, and the
+    // packing lists them by position, so contiguous blocks would not balance.
+#pragma omp for schedule(static, 1)
     for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(b.size()); ++bi) {
       const auto body = static_cast<std::size_t>(bi);
       const int first = b.first_sphere[body], count = b.number_of_spheres[body];
@@ -192,9 +194,8 @@ void CouplingNT::hand_out_forces(Simulation& sim) {
   bodies::Bodies& b = sim.bodies();
   const Domain& domain = sim.domain();
   const fluid::SolidCoverage& cover = *sim.lattice().solid();
-  const double* B = cover.weight();
-  const double* rho = cover.density();
-  const double k = operator_ == fluid::SolidOperator::sc3 ? 2.0 : 1.0;
+  const double* G[3] = {cover.share(0), cover.share(1), cover.share(2)};
+  const double* K = cover.share_rate();
   const auto shifts = image_shifts(domain, sim.clock().time());
   for (auto& f : b.force_fluid) f.setZero();
   for (auto& t : b.torque_fluid) t.setZero();
@@ -207,13 +208,9 @@ void CouplingNT::hand_out_forces(Simulation& sim) {
       for (const Cover& c : bin(m, s)) {
         const auto body = static_cast<std::size_t>(c.body);
         const Eigen::Vector3d arm = c.arm(b.position[body] + shifts[static_cast<std::size_t>(c.image + 1)]);
-        const double total = B[c.cell];
-        const Eigen::Vector3d cell_force(cover.force(0)[c.cell], cover.force(1)[c.cell], cover.force(2)[c.cell]);
-        const Eigen::Vector3d mean(cover.weighted_velocity(0)[c.cell] / total,
-                                   cover.weighted_velocity(1)[c.cell] / total,
-                                   cover.weighted_velocity(2)[c.cell] / total);
         const Eigen::Vector3d u = image_velocity(b, body, c.image, domain) + b.angular_velocity[body].cross(arm);
-        const Eigen::Vector3d f = c.weight * (cell_force / total + k * rho[c.cell] * (mean - u));
+        const Eigen::Vector3d share(G[0][c.cell], G[1][c.cell], G[2][c.cell]);
+        const Eigen::Vector3d f = c.weight * (share - K[c.cell] * u);  // SolidCoverage.hpp
         b.force_fluid[body] += f;
         b.torque_fluid[body] += arm.cross(f);
         b.moment_fluid[body] += arm * f.transpose();

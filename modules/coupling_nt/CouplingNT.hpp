@@ -12,9 +12,10 @@
 // Mapping is parallel over bodies; each thread files its cells by z slab, so
 // that summing into the lattice is parallel over slabs without atomics.
 // couple_forces: each body receives, from each of its cells,
-//   F_s = B_s [F_cell / B + k rho (u_mean - u_s)],  k = 1 (SC1, SC2), 2 (SC3),
-// the exact share of the momentum F_cell the collision handed to the solids
-// (the momentum exchange is linear in u_s), the torque (x - X) x F_s and
+//   F_s = B_s (G - K u_s),  G = F_cell / B + K u_mean,  K = k rho,
+// k = 1 (SC1, SC2), 2 (SC3), with G and K stored by the collision
+// (SolidCoverage.hpp): the exact share of the momentum F_cell the collision
+// handed to the solids (the exchange is linear in u_s), the torque (x - X) x F_s and
 // the first moment (x - X) (x) F_s for the hydrodynamic stress.
 // Fluid and bodies exchange momentum exactly.
 #include <Eigen/Core>

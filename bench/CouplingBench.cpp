@@ -20,10 +20,13 @@ modules:
   fluid_lbm: {initial: {flow: shear}}
 )";
 
-std::string with_bodies(double phi) {
+/// The remap distance with which the third column runs (CouplingNT.hpp).
+constexpr double kRemapDistance = 0.05;
+
+std::string with_bodies(double phi, double remap_distance) {
   return std::string(kFluid) +
          "  shape_clumps:\n    radius: 4\n    radius_std: 0.2\n    packing: {volume_fraction: " + std::to_string(phi) +
-         ", gap: 0.04, seed: 1}\n  coupling_nt: {}\n";
+         ", gap: 0.04, seed: 1}\n  coupling_nt: {remap_distance: " + std::to_string(remap_distance) + "}\n";
 }
 
 /// Seconds per step of each "phase: module" over `steps` steps after a warm-up.
@@ -54,22 +57,25 @@ int bench_coupling(const CouplingBenchOptions& o) {
       o.volume_fraction);
   Run fluid(Scenario::from_text(kFluid, "bench-fluid"));
   const auto start = std::chrono::steady_clock::now();
-  Run coupled(Scenario::from_text(with_bodies(o.volume_fraction), "bench-coupled"));
+  Run coupled(Scenario::from_text(with_bodies(o.volume_fraction, 0.0), "bench-coupled"));
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  Run lagged(Scenario::from_text(with_bodies(o.volume_fraction, kRemapDistance), "bench-lagged"));
   const auto& b = coupled.simulation().bodies();
   std::printf("%zu spheres packed in %.2f s (setup, once)\n", b.size(), setup);
 
   const auto alone = profile(fluid, o.steps);
   const auto with = profile(coupled, o.steps);
-  std::printf("%-34s %14s %14s\n", "phase: module", "fluid ms/step", "coupled ms/step");
+  const auto with_lag = profile(lagged, o.steps);
+  std::printf("%-34s %14s %14s %14s\n", "phase: module", "fluid ms/step", "coupled", "remap 0.05 dx");
   for (const auto& [key, seconds] : with) {
     const auto it = alone.find(key);
-    std::printf("%-34s %14s %14.2f\n", key.c_str(),
-                it == alone.end() ? "-" : std::to_string(it->second * 1e3).substr(0, 6).c_str(), seconds * 1e3);
+    std::printf("%-34s %14s %14.2f %14.2f\n", key.c_str(),
+                it == alone.end() ? "-" : std::to_string(it->second * 1e3).substr(0, 6).c_str(), seconds * 1e3,
+                with_lag.at(key) * 1e3);
   }
-  const double base = sum(alone), total = sum(with);
-  std::printf("%-34s %14.2f %14.2f   coupling adds %.0f%%\n", "step", base * 1e3, total * 1e3,
-              100.0 * (total - base) / base);
+  const double base = sum(alone), total = sum(with), total_lag = sum(with_lag);
+  std::printf("%-34s %14.2f %14.2f %14.2f   coupling adds %.0f%% (%.0f%% with remap 0.05 dx)\n", "step", base * 1e3,
+              total * 1e3, total_lag * 1e3, 100.0 * (total - base) / base, 100.0 * (total_lag - base) / base);
 
   // The neighbour list the contact modules will use: one build, and one check.
   bodies::NeighbourList list(0.4, 0.4);

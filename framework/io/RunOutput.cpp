@@ -369,7 +369,8 @@ RunFiles write_run_output(const Run& run, const std::filesystem::path& directory
   std::filesystem::create_directories(directory, ec);
   if (ec) throw RunError("cannot create output directory '" + directory.string() + "': " + ec.message());
   const Simulation& sim = run.simulation();
-  RunFiles files{directory / (run.name() + ".h5"), directory / (run.name() + ".xdmf"), directory / "summary.json", {}, {}};
+  RunFiles files{
+      directory / (run.name() + ".h5"), directory / (run.name() + ".xdmf"), directory / "summary.json", {}, {}};
   const bool fields = run.write_fields() && sim.has_lattice();
   std::vector<XdmfFrame> frames, fluid_frames;
   {

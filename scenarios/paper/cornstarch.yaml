@@ -36,7 +36,7 @@ modules:
     radius_std: 0.2 um
     clump: {spheres: 5, size_spread: 0.25, compactness: 0.6}
     packing: {volume_fraction: 0.50, gap: 0.02 um, seed: 1}
-  coupling_nt: {}
+  coupling_nt: {remap_distance: 0.05 um}  # map a body anew once it has moved 0.05 dx (CouplingNT.hpp)
   lubrication: {}
   repulsion: {c0: 1.0e-16 J, thickness_relative: 0.001}
   critical_load: {force: 1.0e-10 N}

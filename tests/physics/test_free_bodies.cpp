@@ -76,6 +76,25 @@ TEST_CASE("a sphere settles at the hindered Stokes speed of a periodic array", "
   CHECK(superficial == Approx(expected).epsilon(0.03));
 }
 
+TEST_CASE("mapping a body anew only past remap_distance keeps its settling speed", "[physics][coupling]") {
+  // The sphere of the test above, 1500 steps; mapped every step and only once it has moved 0.05 cells
+  // (about every 30 steps at its speed). The lag of at most 0.05 dx in the solid's boundary changes
+  // the speed by far less than the coupling's own error against Sangani & Acrivos (3 %).
+  const int N = 32;
+  const double F = 0.03, V = 4.0 / 3.0 * std::numbers::pi * 64.0, cell = N * N * N;
+  auto speed = [&](const std::string& remap) {
+    Run run = test::make_run("validation/settling_sphere.yaml",
+                             {"modules.fluid_lbm.body_force=[0, " + test::num(F / (cell - V)) + ", 0]",
+                              "modules.shape_clumps.body_force=[0, " + test::num(-F) + ", 0]",
+                              "modules.coupling_nt.remap_distance=" + remap});
+    for (int i = 0; i < 1500; ++i) run.step();
+    return run.simulation().bodies().velocity[0].y();
+  };
+  const double every_step = speed("0"), lagged = speed("0.05");
+  INFO("settling velocity " << every_step << " mapped every step, " << lagged << " with remap_distance 0.05");
+  CHECK(lagged == Approx(every_step).epsilon(2e-3));
+}
+
 // Jeffery (1922): a spheroid of aspect ratio r in simple shear tumbles with
 // period T = (2 pi / shear_rate)(r + 1/r); a rod of five overlapping spheres
 // with length / diameter 3 is taken as r = 3. Starting across the flow, it is

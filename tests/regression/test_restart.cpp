@@ -31,11 +31,17 @@ const std::vector<std::string> kShort = {"run={steps: 240}", "output.checkpoint_
 }  // namespace
 
 TEST_CASE("a restarted run continues bit for bit", "[restart]") {
-  // Two threads, so that the parallel sums must be reproducible too.
+  // Two threads, so that the parallel sums must be reproducible too. With a
+  // remap distance the coupling's covers date from earlier steps: the
+  // checkpoint must bring back the poses they were mapped at.
 #if defined(_OPENMP)
   const int threads = omp_get_max_threads();
   omp_set_num_threads(2);
 #endif
+  std::vector<std::string> kShort = ::kShort;
+  const std::string remap = GENERATE("0 um", "0.05 um");
+  kShort.push_back("modules.coupling_nt.remap_distance=" + remap);
+  INFO("remap_distance " << remap);
   Run straight = test::make_run("quickstart.yaml", kShort);
   for (int s = 0; s < 240; ++s) straight.step();
 

@@ -14,7 +14,10 @@
 # every rate to the same 3000 fluid steps (Stokes rescaling: the report gives
 # the scale s and the simulated St = 0.1). The layer is d_c = 0.01 R, ten
 # times the paper's 0.001 R (scenarios/paper/base.yaml), which costs ten
-# times fewer sub-steps and leaves the thickening as it is.
+# times fewer sub-steps and keeps the thickening; the frictional fraction
+# lags the paper's f = exp(-1.45 / sigma_tilde) with it (0.70 at
+# sigma_tilde = 11 against 0.88), while the paper's layer follows it (the
+# README's sweep of base.yaml).
 # Keys that matter: domain.shear_rate, modules.shape_clumps.packing.
 # volume_fraction, modules.friction_luding.mu, modules.critical_load.force.
 # Test: tests/physics/test_shear_thickening.cpp ([slow]).

@@ -121,8 +121,9 @@ int Units::stokes_exponent(Dimension d) {
 }
 
 void Units::note_rescaled(const std::string& key, Dimension d) const {
+  if (!stokes_rescaled()) return;
   const int k = stokes_exponent(d);
-  if (!stokes_rescaled() || k == 0) return;
+  if (k == 0) return;
   const std::string line = key + (k > 0 ? " (x s)" : " (/ s)");
   if (std::find(rescaled_keys_.begin(), rescaled_keys_.end(), line) == rescaled_keys_.end())
     rescaled_keys_.push_back(line);

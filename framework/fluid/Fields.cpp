@@ -22,7 +22,7 @@ void for_each_cell(const Lattice& lat, Visit&& visit) {
   const Eigen::Vector3d F = lat.model().body_force;
   const double omega = 1.0 / lat.model().tau;
   const SolidCoverage* solid = lat.solid();
-  const double* weight = solid != nullptr && solid->op() != SolidOperator::sc2 ? solid->weight() : nullptr;
+  const float* weight = solid != nullptr && solid->op() != SolidOperator::sc2 ? solid->weight() : nullptr;
   const auto [nx, ny, nz] = lat.cells();
 #pragma omp for collapse(2) schedule(static)
   for (int z = 0; z < nz; ++z)
@@ -41,7 +41,7 @@ void for_each_cell(const Lattice& lat, Visit&& visit) {
         }
         const Eigen::Vector3d u = (j + 0.5 * F) / rho;
         pi -= rho * (u * u.transpose() + kCs2 * Eigen::Matrix3d::Identity());
-        visit(x, y, z, rho, u, pi, weight != nullptr ? omega * (1.0 - std::min(weight[i], 1.0)) : omega);
+        visit(x, y, z, rho, u, pi, weight != nullptr ? omega * (1.0 - std::min(double(weight[i]), 1.0)) : omega);
       }
 }
 

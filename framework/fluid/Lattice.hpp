@@ -69,14 +69,15 @@ class Lattice {
   /// Solid coverage for partially saturated cells, indexed like the populations.
   SolidCoverage* solid() { return solid_.get(); }
   const SolidCoverage* solid() const { return solid_.get(); }
-  SolidCoverage& enable_solid(SolidOperator op) {
-    solid_ = std::make_unique<SolidCoverage>(stride_, op);
+  /// `periodic`: the axes along which solids are seen through their nearest image.
+  SolidCoverage& enable_solid(SolidOperator op, std::array<bool, 3> periodic) {
+    solid_ = std::make_unique<SolidCoverage>(stride_, cells_, periodic, op);
     return *solid_;
   }
 
   /// Saves or restores the current populations, halo included (checkpoints).
-  /// The solid coverage is not saved: the coupling maps the bodies afresh
-  /// each step, clearing the cells its own last mapping covered.
+  /// The solid coverage is not saved: the coupling rebuilds it from the
+  /// poses it records.
   void archive(StateArchive& archive);
 
  private:

@@ -40,6 +40,13 @@ inline void store(double* p, const T& v) {
     std::memcpy(p, &v, sizeof v);
 }
 
+/// The pack (0, 1, ..., kPackWidth - 1).
+inline Pack lane_numbers() {
+  Pack p;
+  for (int l = 0; l < kPackWidth; ++l) p[l] = l;
+  return p;
+}
+
 /// Store to a 64-byte-aligned address without reading the line first
 /// (non-temporal): saves the write-allocate traffic on lattices larger than
 /// the cache. Needs fence_streaming_stores() before other threads read.

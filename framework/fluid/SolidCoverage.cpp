@@ -1,19 +1,145 @@
 #include "framework/fluid/SolidCoverage.hpp"
 
-#include <cstdlib>
-#include <new>
+#include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace oobleck::fluid {
 
-void SolidCoverage::Free::operator()(double* p) const { std::free(p); }
+SolidCoverage::SolidCoverage(std::size_t cells, std::array<int, 3> n, std::array<bool, 3> periodic, SolidOperator op)
+    : op_(op),
+      n_(n),
+      periodic_(periodic),
+      weight_(cells + kPackWidth, 0.0f),
+      owner_(cells + kPackWidth, 0),
+      packs_(cells / kPackWidth + 1),
+      stale_(packs_.size(), 0) {}
 
-SolidCoverage::SolidCoverage(std::size_t cells, SolidOperator op) : cells_(cells), op_(op) {
-  const std::size_t bytes = 8 * cells * sizeof(double);
-  data_.reset(static_cast<double*>(std::aligned_alloc(64, (bytes + 63) / 64 * 64)));
-  if (!data_) throw std::bad_alloc();
-  double* p = data_.get();
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(8 * cells); ++i) p[i] = 0.0;
+void SolidCoverage::refresh() {
+  for (std::int32_t p : stale_list_) {
+    constexpr int kSolids = PackSolids::kSolids;
+    PackSolids pack;
+    for (int l = 0; l < kPackWidth; ++l) {
+      const std::size_t c = static_cast<std::size_t>(p) * kPackWidth + static_cast<std::size_t>(l);
+      if (weight_[c] == 0.0f) continue;
+      // The lane's solids and weights: the one owner, or the shared record's list.
+      const std::int32_t o = owner_[c];
+      const SharedCell single{1, {o}, {weight_[c]}};
+      const SharedCell& cell = o >= 0 ? single : shared(o);
+      float w[kSolids] = {};
+      bool listed = true;  // every solid of the lane is one of the pack's
+      for (int k = 0; k < cell.count; ++k) {
+        int slot = 0;
+        while (slot < pack.count && pack.solid[slot] != cell.solid[k]) ++slot;
+        if (slot == kSolids) {
+          listed = false;
+          continue;
+        }
+        if (slot == pack.count) pack.solid[pack.count++] = cell.solid[k];
+        w[slot] = cell.weight[k];
+      }
+      if (listed)
+        for (int slot = 0; slot < kSolids; ++slot) pack.weight[slot][l] = w[slot];
+      else
+        pack.others |= static_cast<std::uint8_t>(1u << l);
+    }
+    packs_[static_cast<std::size_t>(p)] = pack;
+    stale_[static_cast<std::size_t>(p)] = 0;
+  }
+  stale_list_.clear();
+}
+
+void SolidCoverage::resize_solids(std::size_t n, int threads) {
+  motion_.assign(n, {});
+  loads_.assign(static_cast<std::size_t>(std::max(threads, 1)), {});
+  for (LoadPool& pool : loads_) pool.resize(n);
+}
+
+std::size_t SolidCoverage::new_shared() {
+  if (!free_.empty()) {
+    const std::size_t k = free_.back();
+    free_.pop_back();
+    return k;
+  }
+  shared_.emplace_back();
+  return shared_.size() - 1;
+}
+
+void SolidCoverage::cover(std::ptrdiff_t cell, std::int32_t solid, float weight) {
+  const auto c = static_cast<std::size_t>(cell);
+  touch(c);
+  if (weight_[c] == 0.0f) {
+    weight_[c] = weight;
+    owner_[c] = solid;
+    return;
+  }
+  SharedCell* record;
+  if (owner_[c] >= 0) {  // a second solid: the cell becomes shared
+    const std::size_t k = new_shared();
+    record = &shared_[k];
+    record->count = 1;
+    record->solid[0] = owner_[c];
+    record->weight[0] = weight_[c];
+    owner_[c] = -1 - static_cast<std::int32_t>(k);
+  } else {
+    record = &shared_[static_cast<std::size_t>(-1 - owner_[c])];
+  }
+  if (record->count == SharedCell::kMaxSolids)
+    throw std::runtime_error("solid coverage: more than " + std::to_string(SharedCell::kMaxSolids) +
+                             " bodies cover one lattice cell; the bodies overlap far more than contacts allow");
+  int k = record->count++;
+  for (; k > 0 && record->solid[k - 1] > solid; --k) {
+    record->solid[k] = record->solid[k - 1];
+    record->weight[k] = record->weight[k - 1];
+  }
+  record->solid[k] = solid;
+  record->weight[k] = weight;
+  weight_[c] = static_cast<float>(record->total());
+}
+
+void SolidCoverage::uncover(std::ptrdiff_t cell, std::int32_t solid) {
+  const auto c = static_cast<std::size_t>(cell);
+  touch(c);
+  if (owner_[c] >= 0) {
+    weight_[c] = 0.0f;
+    return;
+  }
+  const auto k = static_cast<std::size_t>(-1 - owner_[c]);
+  SharedCell& record = shared_[k];
+  int at = 0;
+  while (at < record.count && record.solid[at] != solid) ++at;
+  for (--record.count; at < record.count; ++at) {
+    record.solid[at] = record.solid[at + 1];
+    record.weight[at] = record.weight[at + 1];
+  }
+  if (record.count == 1) {  // back to a cell of one solid
+    owner_[c] = record.solid[0];
+    weight_[c] = record.weight[0];
+    free_.push_back(k);
+  } else {
+    weight_[c] = static_cast<float>(record.total());
+  }
+}
+
+double SolidCoverage::mean_velocity(std::ptrdiff_t cell, int x, int y, int z, double u[3]) const {
+  u[0] = u[1] = u[2] = 0.0;
+  const auto c = static_cast<std::size_t>(cell);
+  if (weight_[c] == 0.0f) return 0.0;
+  double arm[3];
+  if (owner_[c] >= 0) {
+    arm_and_velocity(static_cast<std::size_t>(owner_[c]), x, y, z, arm, u);
+    return weight_[c];
+  }
+  const SharedCell& record = shared(owner_[c]);
+  double total = 0.0;
+  for (int k = 0; k < record.count; ++k) {
+    double us[3];
+    arm_and_velocity(static_cast<std::size_t>(record.solid[k]), x, y, z, arm, us);
+    for (int a = 0; a < 3; ++a) u[a] += record.weight[k] * us[a];
+    total += record.weight[k];
+  }
+  for (int a = 0; a < 3; ++a) u[a] /= total;
+  return std::min(total, 1.0);
 }
 
 }  // namespace oobleck::fluid

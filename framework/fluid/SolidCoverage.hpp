@@ -1,21 +1,37 @@
 #pragma once
 // What the lattice needs from rigid bodies for the Noble-Torczynski partially
 // saturated method (Noble & Torczynski, Int. J. Mod. Phys. C 9, 1189, 1998),
-// per cell, in the lattice's own index space: the weight B = sum_s B_s of the
-// solid term and the weighted velocity sum_s B_s u_s of the solids covering
-// the cell (the collision uses min(B, 1) and the mean u_s = sum B_s u_s / B);
-// and what the collision gives back so that the solids can share out the
-// momentum it handed to them, F = -sum_q c_q B Omega^s_q, exactly. The
-// exchange is linear in the solid velocity, so solid s (weight B_s, velocity
-// u_s at the cell) receives
-//   F_s = B_s (G - K u_s),  G = F / B + K u_mean,  K = k rho,
-// with k = 1 for SC1 and SC2, 2 for SC3; the F_s add up to F. The collision
-// stores G and K, so that sharing out reads four numbers per cell. The
-// coupling module fills the inputs and reads the outputs; the fluid's
-// stream-collide sweep uses and writes them (Collision.hpp), so neither
+// and what it gives back, in the lattice's own index space.
+//
+// In: per cell, the solids covering it and their weights B_s; per solid, its
+// rigid motion, u_s(x) = V + Omega x (x - X), X the nearest periodic (or
+// Lees-Edwards) image of its centre. A cell covered by one solid holds that
+// solid and B_s; a cell covered by several holds a SharedCell record listing
+// them in solid order, so that its sums never depend on the order in which
+// the solids were added or removed. The collision uses B = min(sum B_s, 1)
+// and the mean u = sum B_s u_s / sum B_s.
+//
+// Out: per solid, the momentum the collision handed to it,
+// F = -sum_q c_q B Omega^s_q, and its first moment sum (x - X) (x) F (whose
+// antisymmetric part is the torque). The exchange is linear in the solid
+// velocity, so in a shared cell solid s receives exactly
+//   F_s = B_s (G - K u_s),  G = F / sum B_s + K u_mean,  K = k rho,
+// k = 1 for SC1 and SC2, 2 for SC3; the F_s add up to F. Each thread of the
+// sweep sums into its own loads, lane by lane, and only for the solids its
+// cells touch (no atomics; fixed order at a fixed thread count); the
+// coupling module adds them up.
+//
+// The coupling module fills the inputs and reads the outputs; the fluid's
+// stream-collide sweep uses and writes them (SolidExchange.hpp), so neither
 // module reaches into the other.
+#include <array>
+#include <cmath>
 #include <cstddef>
-#include <memory>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "framework/fluid/Simd.hpp"
 
 namespace oobleck::fluid {
 
@@ -23,27 +39,180 @@ namespace oobleck::fluid {
 /// Meth. Eng. 87, 66, 2011), eqs. 28, 29 and 33.
 enum class SolidOperator { sc1, sc2, sc3 };
 
-class SolidCoverage {
- public:
-  SolidCoverage(std::size_t cells, SolidOperator op);
+/// Rigid motion of one solid, lattice units: u(x) = velocity + spin x (x - centre).
+struct RigidMotion {
+  double centre[3]{};
+  double velocity[3]{};
+  double spin[3]{};
+};
 
-  SolidOperator op() const { return op_; }
-  double* weight() { return data_.get(); }                                           // B, 0 in pure fluid
-  double* weighted_velocity(int axis) { return data_.get() + (1 + axis) * cells_; }  // sum of B_s u_s
-  double* share(int axis) { return data_.get() + (4 + axis) * cells_; }              // G, last sweep
-  double* share_rate() { return data_.get() + 7 * cells_; }                          // K, last sweep
-  const double* weight() const { return data_.get(); }
-  const double* weighted_velocity(int axis) const { return data_.get() + (1 + axis) * cells_; }
-  const double* share(int axis) const { return data_.get() + (4 + axis) * cells_; }
-  const double* share_rate() const { return data_.get() + 7 * cells_; }
+/// What the collision handed to one solid, per lane of a pack (the sweep
+/// adds whole packs; whoever reads it sums the lanes): force F and its first
+/// moment, moment[3 i + j] = sum over cells of (x - X)_i F_j.
+struct alignas(64) SolidLoad {
+  double force[3][kPackWidth]{};
+  double moment[9][kPackWidth]{};
+  /// Adds one cell's F at arm x - X, in lane 0.
+  void add(const double arm[3], const double F[3]) {
+    for (int j = 0; j < 3; ++j) {
+      force[j][0] += F[j];
+      for (int i = 0; i < 3; ++i) moment[3 * i + j][0] += arm[i] * F[j];
+    }
+  }
+};
+
+/// One thread's loads, kept only for the solids its share of the sweep
+/// touched: room grows to the most it has needed, then nothing is allocated.
+class LoadPool {
+ public:
+  void resize(std::size_t solids) { stamp_.assign(solids, 0), slot_.assign(solids, 0), sweep_ = 0; }
+  /// Forgets the last sweep's loads.
+  void begin() { ++sweep_, touched_.clear(); }
+  /// Solid s's load in this sweep, zero at first touch.
+  SolidLoad& operator[](std::int32_t s) {
+    const auto i = static_cast<std::size_t>(s);
+    if (stamp_[i] != sweep_) {
+      stamp_[i] = sweep_;
+      slot_[i] = static_cast<std::int32_t>(touched_.size());
+      touched_.push_back(s);
+      if (loads_.size() < touched_.size()) loads_.emplace_back();
+      loads_[static_cast<std::size_t>(slot_[i])] = SolidLoad{};
+    }
+    return loads_[static_cast<std::size_t>(slot_[i])];
+  }
+  /// The solids touched in this sweep, in first-touch order, and the load of the k-th.
+  std::span<const std::int32_t> touched() const { return touched_; }
+  const SolidLoad& load(std::size_t k) const { return loads_[k]; }
 
  private:
-  struct Free {
-    void operator()(double* p) const;
-  };
-  std::size_t cells_;
+  std::vector<std::uint32_t> stamp_;
+  std::vector<std::int32_t> slot_;
+  std::uint32_t sweep_ = 0;
+  std::vector<std::int32_t> touched_;
+  std::vector<SolidLoad> loads_;
+};
+
+/// A cell covered by several solids, in increasing solid order.
+struct SharedCell {
+  static constexpr int kMaxSolids = 8;
+  int count = 0;
+  std::int32_t solid[kMaxSolids]{};
+  float weight[kMaxSolids]{};
+  /// sum_s B_s, in solid order.
+  double total() const {
+    double t = 0.0;
+    for (int k = 0; k < count; ++k) t += weight[k];
+    return t;
+  }
+};
+
+/// The solids of a pack of kPackWidth cells along x, as the sweep wants
+/// them: the first kSolids solids met in the pack with their weight in each
+/// lane (0 where they do not cover it), and the lanes (bit l: lane l) covered
+/// by any other solid, which need a look of their own.
+struct alignas(16) PackSolids {
+  static constexpr int kSolids = 3;
+  float weight[kSolids][kPackWidth]{};
+  std::int32_t solid[kSolids]{};
+  std::uint8_t count = 0;  // solids listed; 0: no lane is covered
+  std::uint8_t others = 0;
+};
+
+class SolidCoverage {
+ public:
+  /// `cells` as the lattice's stride; `n` the interior cells per axis and
+  /// which axes are periodic (the nearest image is used along those).
+  SolidCoverage(std::size_t cells, std::array<int, 3> n, std::array<bool, 3> periodic, SolidOperator op);
+
+  SolidOperator op() const { return op_; }
+
+  // ---- per cell ----
+  /// sum_s B_s (0 in pure fluid).
+  const float* weight() const { return weight_.data(); }
+  /// >= 0: the one solid covering the cell; < 0: shared cell -(1 + k). Meaningless where weight is 0.
+  const std::int32_t* owner() const { return owner_.data(); }
+  const SharedCell& shared(std::int32_t owner) const { return shared_[static_cast<std::size_t>(-1 - owner)]; }
+  /// The pack of cells starting at array index i (a multiple of kPackWidth), as of the last refresh().
+  const PackSolids& pack(std::ptrdiff_t i) const { return packs_[static_cast<std::size_t>(i / kPackWidth)]; }
+  const PackSolids* packs() const { return packs_.data(); }
+  /// Adds solid s with weight B_s > 0 to the cell (s must not cover it yet).
+  void cover(std::ptrdiff_t cell, std::int32_t solid, float weight);
+  /// Removes solid s from the cell.
+  void uncover(std::ptrdiff_t cell, std::int32_t solid);
+  /// Removes every solid from the cell; once all cells are empty, forget_shared().
+  void empty(std::ptrdiff_t cell) {
+    weight_[static_cast<std::size_t>(cell)] = 0.0f;
+    touch(static_cast<std::size_t>(cell));
+  }
+  void forget_shared() { shared_.clear(), free_.clear(); }
+  /// Brings pack() up to date with the cells covered and uncovered since the last call.
+  void refresh();
+
+  // ---- per solid ----
+  void resize_solids(std::size_t n, int threads);
+  std::size_t solids() const { return motion_.size(); }
+  RigidMotion& motion(std::size_t s) { return motion_[s]; }
+  const RigidMotion& motion(std::size_t s) const { return motion_[s]; }
+  /// The Lees-Edwards state the images above (+) and below (-) are seen at.
+  void set_lees_edwards(double offset, double velocity) { le_offset_ = offset, le_velocity_ = velocity; }
+
+  /// Arm x - X from the nearest image of solid s to the centre of interior
+  /// cell (x, y, z), and that image's velocity there.
+  void arm_and_velocity(std::size_t s, double x, double y, double z, double arm[3], double u[3]) const {
+    const RigidMotion& m = motion_[s];
+    double dy = y + 0.5 - m.centre[1], dx = x + 0.5 - m.centre[0], dz = z + 0.5 - m.centre[2];
+    double vx = m.velocity[0];
+    if (periodic_[1] && std::abs(dy) > 0.5 * n_[1]) {
+      const double image = dy > 0.0 ? 1.0 : -1.0;  // +1: the image above the box
+      dy -= image * n_[1];
+      dx -= image * le_offset_;
+      vx += image * le_velocity_;
+    }
+    if (periodic_[0])
+      while (std::abs(dx) > 0.5 * n_[0]) dx -= dx > 0.0 ? n_[0] : -n_[0];
+    if (periodic_[2] && std::abs(dz) > 0.5 * n_[2]) dz -= dz > 0.0 ? n_[2] : -n_[2];
+    arm[0] = dx, arm[1] = dy, arm[2] = dz;
+    u[0] = vx + m.spin[1] * dz - m.spin[2] * dy;
+    u[1] = m.velocity[1] + m.spin[2] * dx - m.spin[0] * dz;
+    u[2] = m.velocity[2] + m.spin[0] * dy - m.spin[1] * dx;
+  }
+  /// B = min(sum B_s, 1) and the mean solid velocity of an interior cell (zero in fluid).
+  double mean_velocity(std::ptrdiff_t cell, int x, int y, int z, double u[3]) const;
+  /// Cells along `axis` where it is periodic, else 0.
+  int periodic_span(int axis) const {
+    return periodic_[static_cast<std::size_t>(axis)] ? n_[static_cast<std::size_t>(axis)] : 0;
+  }
+  double lees_edwards_offset() const { return le_offset_; }
+  double lees_edwards_velocity() const { return le_velocity_; }
+
+  // ---- out ----
+  /// Thread t's loads; the sweep begins them, then adds.
+  LoadPool& loads(int thread) { return loads_[static_cast<std::size_t>(thread)]; }
+  const LoadPool& loads(int thread) const { return loads_[static_cast<std::size_t>(thread)]; }
+  /// Threads that summed into their loads in the last sweep.
+  int load_threads() const { return load_threads_; }
+  void set_load_threads(int n) { load_threads_ = n; }
+
+ private:
+  std::size_t new_shared();
+  void touch(std::size_t cell) {
+    const std::size_t p = cell / kPackWidth;
+    if (!stale_[p]) stale_[p] = 1, stale_list_.push_back(static_cast<std::int32_t>(p));
+  }
   SolidOperator op_;
-  std::unique_ptr<double[], Free> data_;
+  std::array<int, 3> n_;
+  std::array<bool, 3> periodic_;
+  std::vector<float> weight_;
+  std::vector<std::int32_t> owner_;
+  std::vector<SharedCell> shared_;
+  std::vector<std::size_t> free_;  // shared records no cell uses
+  std::vector<PackSolids> packs_;
+  std::vector<std::uint8_t> stale_;  // per pack: changed since the last refresh()
+  std::vector<std::int32_t> stale_list_;
+  std::vector<RigidMotion> motion_;
+  std::vector<LoadPool> loads_;
+  int load_threads_ = 0;
+  double le_offset_ = 0.0, le_velocity_ = 0.0;
 };
 
 }  // namespace oobleck::fluid

@@ -1,21 +1,19 @@
 #include "framework/fluid/StreamCollide.hpp"
 
 #include <unistd.h>
+
+#include <algorithm>
 #include <stdexcept>
 #include <type_traits>
+
+#include "framework/core/Threads.hpp"
+#include "framework/fluid/SolidExchange.hpp"
 
 namespace oobleck::fluid {
 namespace {
 
 /// Below this many cells a sweep is cheaper on one thread than forking a team.
 constexpr std::size_t kParallelCells = 4096;
-
-/// True when some cell of the pack starting at `weight` is covered by a solid.
-inline bool any_covered(const double* weight) {
-  for (int l = 0; l < kPackWidth; ++l)
-    if (weight[l] > 0.0) return true;
-  return false;
-}
 
 /// Streaming (non-temporal) stores pay off only when the two buffers do not
 /// fit in the last-level cache; below that they would evict useful lines.
@@ -30,6 +28,9 @@ bool stream_stores(const Lattice& lat) {
 /// hardware prefetchers fall behind; 32 cells (4 lines) ahead measured best
 /// (+15-20% on 128^3, `oobleck bench fluid`).
 constexpr int kPrefetchCells = 32;
+
+/// Packs per chunk of a row in the sweep with solids (its buffers stay in L1).
+constexpr int kChunkPacks = 8;
 
 template <class S, bool Forced, bool Streaming, int Solid>
 void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
@@ -48,36 +49,19 @@ void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
   const double fx = lat.model().body_force.x(), fy = lat.model().body_force.y(), fz = lat.model().body_force.z();
   SolidCoverage* coverage = lat.solid();
 
-  // Per-cell solid inputs and outputs (SolidCoverage.hpp), as packs or single cells.
-  // B = min(sum B_s, 1) and the mean solid velocity sum B_s u_s / sum B_s (0 in pure fluid);
-  // returns 1 / sum B_s (1 in pure fluid).
-  auto load_solid = [&](auto& cell, std::ptrdiff_t i) {
-    using T = std::remove_reference_t<decltype(cell.weight)>;
-    const T total = load<T>(coverage->weight() + i);
-    const T inverse = 1.0 / (total > 0.0 ? total : T{} + 1.0);
-    cell.weight = total < 1.0 ? total : T{} + 1.0;
-    cell.ux = load<T>(coverage->weighted_velocity(0) + i) * inverse;
-    cell.uy = load<T>(coverage->weighted_velocity(1) + i) * inverse;
-    cell.uz = load<T>(coverage->weighted_velocity(2) + i) * inverse;
-    return inverse;
-  };
-  // The shares G = F / sum B_s + K u_mean and K = k rho (k = 2 for SC3, else 1).
-  auto store_solid = [&](const auto& cell, const auto& inverse, std::ptrdiff_t i) {
-    const auto rate = (Solid == 3 ? 2.0 : 1.0) * cell.rho;
-    store(coverage->share(0) + i, cell.fx * inverse + rate * cell.ux);
-    store(coverage->share(1) + i, cell.fy * inverse + rate * cell.uy);
-    store(coverage->share(2) + i, cell.fz * inverse + rate * cell.uz);
-    store(coverage->share_rate() + i, rate);
-  };
-
-  // A pack or a single cell; the solid term only where some cell is covered.
-  auto collide = [&](auto* f, std::ptrdiff_t i, bool covered) {
-    using T = std::remove_pointer_t<decltype(f)>;
-    if (!covered) return collide_trt<S, Forced>(f, r, fx, fy, fz);
-    SolidCell<T> cell;
-    const T inverse = load_solid(cell, i);
-    collide_trt<S, Forced, Solid>(f, r, fx, fy, fz, &cell);
-    store_solid(cell, inverse, i);
+  // One cell of a row's tail; the solid term where it is covered, its
+  // momentum deposited on the solids (SolidExchange.hpp) in `loads`.
+  auto collide_cell = [&](double* f, std::ptrdiff_t i, int x, int y, int z, LoadPool* loads) {
+    if constexpr (Solid != 0) {
+      SolidCell<double> cell;
+      SolidExchange<double, Solid> exchange;
+      if (exchange.gather(*coverage, i, x, y, z, cell)) {
+        collide_trt<S, Forced, Solid>(f, r, fx, fy, fz, &cell);
+        exchange.deposit(*coverage, i, x, y, z, cell, *loads);
+        return;
+      }
+    }
+    collide_trt<S, Forced>(f, r, fx, fy, fz);
   };
 
   // Periodic x, written while the values are in registers: populations
@@ -96,29 +80,56 @@ void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
 
 #pragma omp parallel if (lat.interior_cells() >= kParallelCells)
   {
+    // Each thread sums the solids' loads in its own pool.
+    LoadPool* loads = nullptr;
+    if constexpr (Solid != 0) {
+      loads = &coverage->loads(thread_id());
+      loads->begin();
+      if (thread_id() == 0) coverage->set_load_threads(team_size());
+    }
+    // A row goes in chunks of packs: first the solids' inputs of the chunk,
+    // then its collisions, then the deposits, each loop with its own values
+    // in registers.
+    [[maybe_unused]] SolidExchange<Pack, Solid> exchange[kChunkPacks];
+    [[maybe_unused]] SolidCell<Pack> cells[kChunkPacks];
+    [[maybe_unused]] bool covered[kChunkPacks];
 #pragma omp for collapse(2) schedule(static) nowait
     for (int z = 0; z < nz; ++z)
       for (int y = 0; y < ny; ++y) {
         const std::ptrdiff_t row = lat.index(0, y, z);  // 64-byte aligned (Lattice)
         int x = 0;
-        for (; x + W <= nx; x += W) {
-          const std::ptrdiff_t i = row + x;
-          Pack f[Q];
-          static_for<0, Q>([&](auto q) { __builtin_prefetch(from[q] + i + kPrefetchCells, 0, 0); });
-          static_for<0, Q>([&](auto q) { f[q] = load<Pack>(from[q] + i); });
-          collide(f, i, Solid != 0 && any_covered(coverage->weight() + i));
-          if constexpr (Streaming)
-            static_for<0, Q>([&](auto q) { store_streaming(to[q] + i, f[q]); });
-          else
-            static_for<0, Q>([&](auto q) { store(to[q] + i, f[q]); });
-          if (wrap_x && x == 0) wrap_first(row, [&](int q) { return f[q][0]; });
-          if (wrap_x && x + W == nx) wrap_last(row, [&](int q) { return f[q][W - 1]; });
+        while (x + W <= nx) {
+          const int start = x, packs = std::min(kChunkPacks, (nx - x) / W);
+          if constexpr (Solid != 0)
+            for (int p = 0; p < packs; ++p)
+              covered[p] = exchange[p].gather(*coverage, row + start + p * W, start + p * W, y, z, cells[p]);
+          for (int p = 0; p < packs; ++p, x += W) {
+            const std::ptrdiff_t i = row + x;
+            Pack f[Q];
+            static_for<0, Q>([&](auto q) { __builtin_prefetch(from[q] + i + kPrefetchCells, 0, 0); });
+            if constexpr (Solid != 0) __builtin_prefetch(coverage->packs() + (i + kPrefetchCells * 4) / W, 0, 0);
+            static_for<0, Q>([&](auto q) { f[q] = load<Pack>(from[q] + i); });
+            if (Solid != 0 && covered[p])
+              collide_trt<S, Forced, Solid>(f, r, fx, fy, fz, &cells[p]);
+            else
+              collide_trt<S, Forced>(f, r, fx, fy, fz);
+            if constexpr (Streaming)
+              static_for<0, Q>([&](auto q) { store_streaming(to[q] + i, f[q]); });
+            else
+              static_for<0, Q>([&](auto q) { store(to[q] + i, f[q]); });
+            if (wrap_x && x == 0) wrap_first(row, [&](int q) { return f[q][0]; });
+            if (wrap_x && x + W == nx) wrap_last(row, [&](int q) { return f[q][W - 1]; });
+          }
+          if constexpr (Solid != 0)
+            for (int p = 0; p < packs; ++p)
+              if (covered[p])
+                exchange[p].deposit(*coverage, row + start + p * W, start + p * W, y, z, cells[p], *loads);
         }
         for (; x < nx; ++x) {
           const std::ptrdiff_t i = row + x;
           double f[Q];
           static_for<0, Q>([&](auto q) { f[q] = from[q][i]; });
-          collide(f, i, Solid != 0 && coverage->weight()[i] > 0.0);
+          collide_cell(f, i, x, y, z, loads);
           static_for<0, Q>([&](auto q) { to[q][i] = f[q]; });
           if (wrap_x && x == 0) wrap_first(row, [&](int q) { return f[q]; });
           if (wrap_x && x == nx - 1) wrap_last(row, [&](int q) { return f[q]; });

@@ -59,41 +59,61 @@ void CouplingNT::configure(const ConfigNode& own, Simulation& sim) {
   remap_distance_ = own.real("remap_distance");
   tau_ = sim.units().tau();
   const int threads = thread_count();
-  slabs_ = std::max(1, std::min(threads, sim.lattice().cells()[2]));
   const bodies::Bodies& b = sim.bodies();
   mapping_.assign(b.size(), {});
+  remapped_.assign(b.size(), 0);
   reach_.assign(b.size(), 0.0);
   extent_.assign(b.size(), 0.0);
-  for (std::size_t body = 0; body < b.size(); ++body) {
-    mapping_[body].slab_begin.assign(static_cast<std::size_t>(slabs_ + 1), 0);
+  for (std::size_t body = 0; body < b.size(); ++body)
     for (int s = b.first_sphere[body]; s < b.first_sphere[body] + b.number_of_spheres[body]; ++s) {
       const double r = b.offset[static_cast<std::size_t>(s)].norm();
       reach_[body] = std::max(reach_[body], r);
       extent_[body] = std::max(extent_[body], r + b.radius[static_cast<std::size_t>(s)]);
     }
-  }
-  work_.assign(static_cast<std::size_t>(threads), {});
-  work_cursor_.assign(static_cast<std::size_t>(threads), std::vector<std::int32_t>(static_cast<std::size_t>(slabs_)));
+  check_box(own, sim);
   scratch_.assign(static_cast<std::size_t>(threads), {});
   fractions_.assign(static_cast<std::size_t>(threads), {});
   fluid::Lattice& lat = sim.lattice();
-  lat.enable_solid(operator_);
+  const Domain& domain = sim.domain();
+  fluid::SolidCoverage& coverage =
+      lat.enable_solid(operator_, {domain.boundary(0) != Boundary::walls, domain.boundary(1) != Boundary::walls,
+                                   domain.boundary(2) != Boundary::walls});
+  coverage.resize_solids(b.size(), threads);
   map_bodies(sim, true);  // the state at t = 0, before the first collision
   // The fluid in a covered cell starts moving with the solid there (as in
   // waLBerla's initializeDomainForPSM): u = (1 - B) u_fluid + B u_s.
-  const fluid::SolidCoverage& cover = *lat.solid();
-  for (const Mapping& m : mapping_)
-    for (const Cover& c : m.covers) {
-      const double B = std::min(cover.weight()[c.cell], 1.0);
-      const Eigen::Vector3d solid =
-          Eigen::Vector3d(cover.weighted_velocity(0)[c.cell], cover.weighted_velocity(1)[c.cell],
-                          cover.weighted_velocity(2)[c.cell]) /
-          cover.weight()[c.cell];
-      double rho = 1.0;
-      Eigen::Vector3d u;
-      fluid::cell_state(lat, c.cell, rho, u);
-      fluid::set_cell_equilibrium(lat, c.cell, rho, (1.0 - B) * u + B * solid);
-    }
+  const auto [nx, ny, nz] = lat.cells();
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        const std::ptrdiff_t cell = lat.index(x, y, z);
+        Eigen::Vector3d solid;
+        const double B = coverage.mean_velocity(cell, x, y, z, solid.data());
+        if (B == 0.0) continue;
+        double rho = 1.0;
+        Eigen::Vector3d u;
+        fluid::cell_state(lat, cell, rho, u);
+        fluid::set_cell_equilibrium(lat, cell, rho, (1.0 - B) * u + B * solid);
+      }
+}
+
+void CouplingNT::check_box(const ConfigNode& own, const Simulation& sim) const {
+  // A covered cell's centre lies within extent + 1/2 of the mapped centre along
+  // each axis, and the body moves up to remap_distance before it is mapped
+  // anew: the collision, which takes the nearest image, must find this one.
+  const Domain& domain = sim.domain();
+  double widest = 0.0;
+  for (double e : extent_) widest = std::max(widest, e);
+  const double need = 2.0 * (widest + 0.5 + remap_distance_);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (domain.boundary(axis) == Boundary::walls || domain.length()[axis] > need) continue;
+    std::ostringstream m;
+    m << "a body reaches " << widest << " cells from its centre; along "
+      << "xyz"[axis] << " the periodic box of " << domain.length()[axis]
+      << " cells must exceed 2 (reach + 1/2 + remap_distance) = " << need
+      << " cells, so that every cell sees the body through one periodic image.";
+    own.fail("", m.str());
+  }
 }
 
 void CouplingNT::run(Phase phase, Simulation& sim) {
@@ -104,13 +124,6 @@ void CouplingNT::run(Phase phase, Simulation& sim) {
 }
 
 namespace {
-
-/// Velocity of body b's image (its velocity shifted by +-U across a Lees-Edwards plane).
-Eigen::Vector3d image_velocity(const bodies::Bodies& b, std::size_t body, int image, const Domain& domain) {
-  Eigen::Vector3d v = b.velocity[body];
-  if (image != 0 && domain.boundary(1) == Boundary::lees_edwards) v.x() += image * domain.lees_edwards_velocity();
-  return v;
-}
 
 /// Lees-Edwards offset at lattice time t (0 without Lees-Edwards faces).
 double offset_at(const Domain& domain, double t) {
@@ -153,8 +166,8 @@ void CouplingNT::map_body(const Simulation& sim, std::size_t body, int me) {
   const int first = b.first_sphere[body], count = b.number_of_spheres[body];
   const std::span<const double> radii(b.radius.data() + first, static_cast<std::size_t>(count));
   std::vector<Eigen::Vector3d>& centres = scratch_[static_cast<std::size_t>(me)];
-  std::vector<Cover>& work = work_[static_cast<std::size_t>(me)];
-  work.clear();
+  std::vector<Cover>& covers = m.covers;
+  covers.clear();
   // The body itself and, through a periodic or Lees-Edwards y face, its image above or below.
   for (int image = -1; image <= 1; ++image) {
     if (image != 0 && !periodic_y) continue;
@@ -184,124 +197,111 @@ void CouplingNT::map_body(const Simulation& sim, std::size_t body, int me) {
           const double eps = *eps_at++;
           if (eps <= 0.0 || outside_z) continue;
           if (domain.boundary(0) == Boundary::walls && (x < 0 || x >= nx)) continue;
-          const double weight = weighting_b2_ ? eps * (tau_ - 0.5) / ((1.0 - eps) + (tau_ - 0.5)) : eps;
+          const auto weight =
+              static_cast<float>(weighting_b2_ ? eps * (tau_ - 0.5) / ((1.0 - eps) + (tau_ - 0.5)) : eps);
+          if (weight == 0.0f) continue;
           const int wx = ((x % nx) + nx) % nx;
-          work.push_back({static_cast<std::int32_t>(lat.index(wx, y, wz)),
-                          static_cast<float>(weight),
-                          {static_cast<std::int16_t>(x), static_cast<std::int16_t>(y), static_cast<std::int16_t>(z)},
-                          static_cast<std::int8_t>(image)});
+          covers.push_back({static_cast<std::int32_t>(lat.index(wx, y, wz)), weight});
         }
     }
   }
-  // File the covers by slab, keeping their order within a slab (a counting sort).
-  std::vector<std::int32_t>& begin = m.slab_begin;
-  std::fill(begin.begin(), begin.end(), 0);
-  auto slab_of = [&](const Cover& c) { return (((c.corner[2] % nz) + nz) % nz) * slabs_ / nz; };
-  int last = 0;
-  bool in_order = true;  // the usual case: z order is slab order
-  for (const Cover& c : work) {
-    const int slab = slab_of(c);
-    ++begin[static_cast<std::size_t>(slab + 1)];
-    in_order = in_order && slab >= last;
-    last = slab;
-  }
-  for (int s = 0; s < slabs_; ++s) begin[static_cast<std::size_t>(s + 1)] += begin[static_cast<std::size_t>(s)];
-  if (in_order) {
-    std::swap(m.covers, work);  // the old covers' room becomes the scratch
-    return;
-  }
-  m.covers.resize(work.size());
-  std::vector<std::int32_t>& cursor = work_cursor_[static_cast<std::size_t>(me)];
-  std::copy(begin.begin(), begin.end() - 1, cursor.begin());
-  for (std::size_t i = 0; i < work.size(); ++i)
-    m.covers[static_cast<std::size_t>(cursor[static_cast<std::size_t>(slab_of(work[i]))]++)] = work[i];
 }
 
-void CouplingNT::clear_coverage(Simulation& sim) {
-  fluid::SolidCoverage& coverage = *sim.lattice().solid();
-  double* B = coverage.weight();
-  double* Bu[3] = {coverage.weighted_velocity(0), coverage.weighted_velocity(1), coverage.weighted_velocity(2)};
-#pragma omp parallel for schedule(static, 1)
-  for (int slab = 0; slab < slabs_; ++slab)
-    for (const Mapping& m : mapping_)
-      for (auto c = m.covers.begin() + m.slab_begin[static_cast<std::size_t>(slab)],
-                end = m.covers.begin() + m.slab_begin[static_cast<std::size_t>(slab + 1)];
-           c != end; ++c)
-        B[c->cell] = Bu[0][c->cell] = Bu[1][c->cell] = Bu[2][c->cell] = 0.0;
-}
-
-void CouplingNT::sum_coverage(Simulation& sim) {
+void CouplingNT::set_motions(Simulation& sim) {
   const bodies::Bodies& b = sim.bodies();
   const Domain& domain = sim.domain();
   fluid::SolidCoverage& coverage = *sim.lattice().solid();
-  double* B = coverage.weight();
-  double* Bu[3] = {coverage.weighted_velocity(0), coverage.weighted_velocity(1), coverage.weighted_velocity(2)};
-  const auto shifts = image_shifts(domain, offset_at(domain, sim.clock().time()));
-  // Each slab adds its bodies in index order: the sums do not depend on the thread count's timing.
-#pragma omp parallel for schedule(static, 1)
-  for (int slab = 0; slab < slabs_; ++slab)
-    for (std::size_t body = 0; body < mapping_.size(); ++body) {
-      const Mapping& m = mapping_[body];
-      for (auto c = m.covers.begin() + m.slab_begin[static_cast<std::size_t>(slab)],
-                end = m.covers.begin() + m.slab_begin[static_cast<std::size_t>(slab + 1)];
-           c != end; ++c) {
-        const Eigen::Vector3d arm = c->arm(b.position[body] + shifts[static_cast<std::size_t>(c->image + 1)]);
-        const Eigen::Vector3d u = image_velocity(b, body, c->image, domain) + b.angular_velocity[body].cross(arm);
-        B[c->cell] += c->weight;
-        for (int a = 0; a < 3; ++a) Bu[a][c->cell] += c->weight * u[a];
-      }
+  if (domain.boundary(1) == Boundary::lees_edwards)
+    coverage.set_lees_edwards(domain.lees_edwards_offset(sim.clock().time()), domain.lees_edwards_velocity());
+  for (std::size_t body = 0; body < b.size(); ++body) {
+    fluid::RigidMotion& m = coverage.motion(body);
+    for (int a = 0; a < 3; ++a) {
+      m.centre[a] = b.position[body][a];
+      m.velocity[a] = b.velocity[body][a];
+      m.spin[a] = b.angular_velocity[body][a];
     }
+  }
+}
+
+void CouplingNT::remap(Simulation& sim, bool at_present_pose) {
+  const bodies::Bodies& b = sim.bodies();
+  const double offset = offset_at(sim.domain(), sim.clock().time());
+  fluid::SolidCoverage& coverage = *sim.lattice().solid();
+  if (std::all_of(remapped_.begin(), remapped_.end(), [](char r) { return r != 0; })) {
+    for (const Mapping& m : mapping_)
+      for (const Cover& c : m.covers) coverage.empty(c.cell);
+    coverage.forget_shared();
+  } else {
+    for (std::size_t body = 0; body < b.size(); ++body)
+      if (remapped_[body])
+        for (const Cover& c : mapping_[body].covers) coverage.uncover(c.cell, static_cast<std::int32_t>(body));
+  }
+  // The covers each body gets depend only on the state: the schedule may balance freely.
+#pragma omp parallel for schedule(dynamic, 8)
+  for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(b.size()); ++bi) {
+    const auto body = static_cast<std::size_t>(bi);
+    if (!remapped_[body]) continue;
+    if (at_present_pose) {
+      mapping_[body].position = b.position[body];
+      mapping_[body].orientation = b.orientation[body];
+      mapping_[body].offset = offset;
+    }
+    map_body(sim, body, thread_id());
+  }
+  for (std::size_t body = 0; body < b.size(); ++body)
+    if (remapped_[body])
+      for (const Cover& c : mapping_[body].covers) coverage.cover(c.cell, static_cast<std::int32_t>(body), c.weight);
 }
 
 void CouplingNT::map_bodies(Simulation& sim, bool all) {
   const bodies::Bodies& b = sim.bodies();
-  const double offset = offset_at(sim.domain(), sim.clock().time());
-  clear_coverage(sim);  // forget the last mapping's sums
-  if (restored_) {      // from a checkpoint: the covers at the poses it recorded
-#pragma omp parallel for schedule(dynamic, 8)
-    for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(b.size()); ++bi)
-      map_body(sim, static_cast<std::size_t>(bi), thread_id());
+  if (restored_) {  // from a checkpoint: first the covers at the poses it recorded
+    std::fill(remapped_.begin(), remapped_.end(), 1);
+    remap(sim, false);
     restored_ = false;
   }
-  // Which bodies are mapped anew, and the covers each gets, depend only on the
-  // state: the schedule may balance freely (restarts stay bit for bit).
-#pragma omp parallel for schedule(dynamic, 8)
-  for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(b.size()); ++bi) {
-    const auto body = static_cast<std::size_t>(bi);
-    if (!all && !needs_remap(sim, body, offset)) continue;
-    mapping_[body].position = b.position[body];
-    mapping_[body].orientation = b.orientation[body];
-    mapping_[body].offset = offset;
-    map_body(sim, body, thread_id());
-  }
-  sum_coverage(sim);
+  const double offset = offset_at(sim.domain(), sim.clock().time());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(b.size()); ++bi)
+    remapped_[static_cast<std::size_t>(bi)] = all || needs_remap(sim, static_cast<std::size_t>(bi), offset);
+  remap(sim, true);
+  fluid::SolidCoverage& coverage = *sim.lattice().solid();
+  coverage.refresh();
+  set_motions(sim);
 }
 
 void CouplingNT::hand_out_forces(Simulation& sim) {
   bodies::Bodies& b = sim.bodies();
-  const Domain& domain = sim.domain();
-  const fluid::SolidCoverage& cover = *sim.lattice().solid();
-  const double* G[3] = {cover.share(0), cover.share(1), cover.share(2)};
-  const double* K = cover.share_rate();
-  const auto shifts = image_shifts(domain, offset_at(domain, sim.clock().time()));
-  // Each body sums its own covers.
-#pragma omp parallel for schedule(dynamic, 8)
+  const fluid::SolidCoverage& coverage = *sim.lattice().solid();
+  const int threads = coverage.load_threads();
+  // Each body adds up what the collision's threads deposited, in thread order.
+#pragma omp parallel for schedule(static)
   for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(b.size()); ++bi) {
     const auto body = static_cast<std::size_t>(bi);
-    Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
-    for (const Cover& c : mapping_[body].covers) {
-      const Eigen::Vector3d arm = c.arm(b.position[body] + shifts[static_cast<std::size_t>(c.image + 1)]);
-      const Eigen::Vector3d u = image_velocity(b, body, c.image, domain) + b.angular_velocity[body].cross(arm);
-      const Eigen::Vector3d share(G[0][c.cell], G[1][c.cell], G[2][c.cell]);
-      const Eigen::Vector3d f = c.weight * (share - K[c.cell] * u);  // SolidCoverage.hpp
-      force += f;
-      torque += arm.cross(f);
-      moment += arm * f.transpose();
+    b.force_fluid[body].setZero();
+    b.moment_fluid[body].setZero();
+  }
+  // What each thread's share of the sweep deposited, in thread order, lanes added up.
+  for (int t = 0; t < threads; ++t) {
+    const fluid::LoadPool& pool = coverage.loads(t);
+    const auto touched = pool.touched();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < touched.size(); ++k) {
+      const auto body = static_cast<std::size_t>(touched[k]);
+      const fluid::SolidLoad& load = pool.load(k);
+      for (int i = 0; i < 3; ++i) {
+        for (double f : load.force[i]) b.force_fluid[body][i] += f;
+        for (int j = 0; j < 3; ++j)
+          for (double m : load.moment[3 * i + j]) b.moment_fluid[body](i, j) += m;
+      }
     }
-    b.force_fluid[body] = force;
-    b.torque_fluid[body] = torque;
-    b.moment_fluid[body] = moment;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(b.size()); ++bi) {
+    const auto body = static_cast<std::size_t>(bi);
+    const Eigen::Matrix3d& moment = b.moment_fluid[body];  // moment(i, j) = sum (x - X)_i F_j
+    b.torque_fluid[body] = Eigen::Vector3d(moment(1, 2) - moment(2, 1), moment(2, 0) - moment(0, 2),
+                                           moment(0, 1) - moment(1, 0));  // sum (x - X) x F
   }
 }
 

@@ -6,21 +6,20 @@
 // couple_prepare: for every body (and its periodic / Lees-Edwards images) the
 // solid fraction eps of each cell it touches (SolidFraction.hpp), the weight
 //   B1 = eps,  or  B2 = eps (tau - 1/2) / ((1 - eps) + (tau - 1/2)),
-// and the body's velocity at the cell centre, u_s = V + Omega x (x - X).
-// Cells covered by several bodies take B = sum B_s and the B-weighted mean
-// u_s; the lattice's collision then applies the solid term (Collision.hpp).
-// Each body keeps its covers (cell, weight) filed by z slab, with the pose
-// they were mapped at. With remap_distance > 0 a body is mapped again only
-// once it has moved (or turned its spheres, or its Lees-Edwards image has
-// slid) by more than that; in between only the solid velocities are new.
-// Mapping is parallel over bodies; summing into the lattice is parallel over
-// slabs, each adding its bodies in index order (deterministic, no atomics).
-// couple_forces: each body receives, from each of its cells,
-//   F_s = B_s (G - K u_s),  G = F_cell / B + K u_mean,  K = k rho,
-// k = 1 (SC1, SC2), 2 (SC3), with G and K stored by the collision
-// (SolidCoverage.hpp): the exact share of the momentum F_cell the collision
-// handed to the solids (the exchange is linear in u_s), the torque (x - X) x F_s and
-// the first moment (x - X) (x) F_s for the hydrodynamic stress.
+// entered in the lattice's SolidCoverage (cell -> body, B_s; cells of several
+// bodies list them in body order), and each body's rigid motion, from which
+// the collision takes the solid velocity u_s = V + Omega x (x - X) at every
+// cell. Each body keeps its covers (cell, weight) with the pose they were
+// mapped at. With remap_distance > 0 a body is mapped again only once it has
+// moved (or turned its spheres, or its Lees-Edwards image has slid) by more
+// than that; it then leaves its old cells and enters its new ones, and in
+// between nothing per cell changes. A cell's content depends only on the
+// covers, never on their history: restarts stay bit for bit.
+// couple_forces: the collision deposited, per thread and body, the momentum
+// F handed to it and its first moment sum (x - X) (x) F (SolidExchange.hpp;
+// in a cell of several bodies the exact share F_s = B_s (G - K u_s)); here
+// they are added up into the body's force, torque (the antisymmetric part of
+// the moment) and moment for the hydrodynamic stress.
 // Fluid and bodies exchange momentum exactly.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -51,37 +50,32 @@ class CouplingNT final : public Module {
   void archive(StateArchive& archive) override;
 
  private:
-  /// One cell of a body's current mapping, 16 bytes: the covers are streamed
-  /// three times a step, so their size is their cost.
+  /// One cell of a body's current mapping.
   struct Cover {
-    std::int32_t cell;       // lattice index
-    float weight;            // B_s
-    std::int16_t corner[3];  // the cell's unwrapped lower corner, next to the body's image
-    std::int8_t image;       // -1, 0, +1: which periodic image of the body (y faces)
-    /// Cell centre minus `centre`, the centre of the body's image.
-    Eigen::Vector3d arm(const Eigen::Vector3d& centre) const {
-      return Eigen::Vector3d(corner[0] + 0.5, corner[1] + 0.5, corner[2] + 0.5) - centre;
-    }
+    std::int32_t cell;  // lattice index
+    float weight;       // B_s > 0
   };
-  /// A body's covers, slab s in [slab_begin[s], slab_begin[s + 1]), and the
-  /// pose and Lees-Edwards offset they were computed at.
+  /// A body's covers and the pose and Lees-Edwards offset they were computed at.
   struct Mapping {
     std::vector<Cover> covers;
-    std::vector<std::int32_t> slab_begin;
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
     double offset = 0.0;
   };
   /// Displacement of a body's images -1, 0, +1 across the y faces at Lees-Edwards offset `offset`.
   static std::array<Eigen::Vector3d, 3> image_shifts(const Domain& domain, double offset);
-  /// Maps bodies that moved past remap_distance (all when `all`), then sums the coverage.
+  /// Refuses bodies whose cells would not all see the body's nearest image.
+  void check_box(const ConfigNode& own, const Simulation& sim) const;
+  /// Maps bodies that moved past remap_distance (all when `all`) and enters their covers.
   void map_bodies(Simulation& sim, bool all);
+  /// The bodies marked in remapped_ leave their cells, are mapped again (at
+  /// their present pose, or at the one recorded in mapping_) and enter their new cells.
+  void remap(Simulation& sim, bool at_present_pose);
   /// Recomputes body b's covers at its pose in mapping_[b] (thread `me`'s scratch).
   void map_body(const Simulation& sim, std::size_t b, int me);
   bool needs_remap(const Simulation& sim, std::size_t b, double offset) const;
-  /// Zeroes the coverage of every cell the current covers touch.
-  void clear_coverage(Simulation& sim);
-  void sum_coverage(Simulation& sim);
+  /// Each body's rigid motion for the next collision.
+  void set_motions(Simulation& sim);
   void hand_out_forces(Simulation& sim);
 
   bool weighting_b2_ = true;
@@ -90,14 +84,12 @@ class CouplingNT final : public Module {
   double tau_ = 1.0;
   double remap_distance_ = 0.0;
   bool restored_ = false;  // poses loaded from a checkpoint, covers not yet rebuilt
-  int slabs_ = 1;
   std::vector<Mapping> mapping_;
-  std::vector<double> reach_;             // per body: largest distance of a sphere centre from the body's centre
-  std::vector<double> extent_;            // per body: largest distance of a sphere surface from the body's centre
-  std::vector<std::vector<Cover>> work_;  // per thread: covers of the body being mapped
-  std::vector<std::vector<std::int32_t>> work_cursor_;  // per thread: next free place per slab
-  std::vector<std::vector<Eigen::Vector3d>> scratch_;   // per thread: sphere centres of the body being mapped
-  std::vector<std::vector<double>> fractions_;          // per thread: solid fractions of its bounding box
+  std::vector<char> remapped_;  // per body: mapped anew this step
+  std::vector<double> reach_;   // per body: largest distance of a sphere centre from the body's centre
+  std::vector<double> extent_;  // per body: largest distance of a sphere surface from the body's centre
+  std::vector<std::vector<Eigen::Vector3d>> scratch_;  // per thread: sphere centres of the body being mapped
+  std::vector<std::vector<double>> fractions_;         // per thread: solid fractions of its bounding box
 };
 
 }  // namespace oobleck

@@ -142,6 +142,49 @@ TEST_CASE("fluid and free bodies in a closed periodic box conserve momentum", "[
   }
 }
 
+TEST_CASE("bodies shifted along x by a few cells feel the same hydrodynamic load", "[physics][coupling]") {
+  // The sweep handles a cell in a pack of its row or alone in the row's tail,
+  // a solid alone, sharing a pack with up to two others, or sharing cells
+  // (SolidExchange.hpp). Shifting everything by 3 cells in a box 30 cells
+  // long moves cells between these paths; translation invariance says the
+  // loads must not change. The bodies sit close (gaps 0.06-0.2), across the
+  // periodic x and z seams and the Lees-Edwards plane.
+  const std::vector<Eigen::Vector3d> centres{{4, 4, 12},      {11.2, 4.5, 12.3}, {7.5, 10.5, 12},
+                                             {27.5, 20.5, 5}, {1.0, 13, 20},     {20, 12, 2}};
+  auto loads = [&](double shift) {
+    std::string bodies;
+    for (const Eigen::Vector3d& c : centres)
+      bodies += "{position: [" + test::num(std::fmod(c.x() + shift, 30.0)) + ", " + test::num(c.y()) + ", " +
+                test::num(c.z()) + "]}, ";
+    Run run = test::make_run_text(
+        "domain: {cells: [30, 24, 24], boundary: {y: lees_edwards}, shear_rate: 0.002}\nrun: {steps: 2}\n"
+        "modules:\n  fluid_lbm: {initial: {flow: shear}}\n  shape_clumps:\n    placement: list\n    radius: 3.5\n"
+        "    bodies: [" +
+        bodies + "]\n  coupling_nt: {}\n");
+    run.step();
+    run.step();
+    const auto& b = run.simulation().bodies();
+    std::vector<double> out;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      for (int a = 0; a < 3; ++a) out.push_back(b.force_fluid[i][a]);
+      for (int a = 0; a < 3; ++a) out.push_back(b.torque_fluid[i][a]);
+      for (int k = 0; k < 9; ++k) out.push_back(b.moment_fluid[i](k / 3, k % 3));
+    }
+    return out;
+  };
+  const std::vector<double> here = loads(0.0);
+  double scale = 0.0;
+  for (double v : here) scale = std::max(scale, std::abs(v));
+  REQUIRE(scale > 0.0);
+  for (const double shift : {3.0, 5.0}) {
+    const std::vector<double> there = loads(shift);
+    for (std::size_t k = 0; k < here.size(); ++k) {
+      INFO("shift " << shift << ", body " << k / 15 << ", entry " << k % 15 << ": " << here[k] << " vs " << there[k]);
+      CHECK(std::abs(here[k] - there[k]) < 1e-10 * scale);
+    }
+  }
+}
+
 TEST_CASE("a coupled run gives the same bodies on one thread and on two", "[physics][coupling][cli]") {
   const auto dir = test::scratch_dir() / "threads";
   std::filesystem::remove_all(dir);

@@ -71,6 +71,10 @@ TEST_CASE("bad input exits 2 with a message naming the key, value and what is al
        "domain: {cells: [4, 4, 4]}\nrun: {steps: 2, time: 5}\nmodules: {fluid_lbm: {}}\n",
        {"run needs exactly one of steps, time or strain (2 given)"}},
       {"no modules", "domain: {cells: [4, 4, 4]}\nrun: {steps: 2}\n", {"names no modules"}},
+      {"a body too large for the periodic box it is coupled in",
+       "domain: {cells: [12, 12, 12]}\nrun: {steps: 2}\nmodules:\n  fluid_lbm: {}\n  shape_clumps:\n"
+       "    placement: list\n    radius: 6\n    bodies: [{position: [6, 6, 6]}]\n  coupling_nt: {}\n",
+       {"coupling_nt", "reaches 6 cells", "periodic box of 12 cells must exceed", "= 13 cells"}},
       {"a module twice",
        "domain: {cells: [4, 4, 4]}\nrun: {steps: 2}\nmodules:\n  fluid_lbm: {}\n  fluid_lbm: {}\n",
        {"bad.yaml:5", "'fluid_lbm' is listed twice"}},

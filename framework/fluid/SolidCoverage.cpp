@@ -16,35 +16,48 @@ SolidCoverage::SolidCoverage(std::size_t cells, std::array<int, 3> n, std::array
       stale_(packs_.size(), 0) {}
 
 void SolidCoverage::refresh() {
-  for (std::int32_t p : stale_list_) {
-    constexpr int kSolids = PackSolids::kSolids;
+  constexpr int kSolids = PackSolids::kSolids;
+  // Each pack from its own cells alone: any schedule gives the same packs.
+#pragma omp parallel for schedule(static) if (stale_list_.size() > 4096)
+  for (std::size_t k = 0; k < stale_list_.size(); ++k) {
+    const auto p = static_cast<std::size_t>(stale_list_[k]);
     PackSolids pack;
+    // The pack's slot of solid s, a new one if there is room; -1 if not.
+    auto slot_of = [&](std::int32_t s) {
+      int slot = 0;
+      while (slot < pack.count && pack.solid[slot] != s) ++slot;
+      if (slot == kSolids) return -1;
+      if (slot == pack.count) pack.solid[pack.count++] = s;
+      return slot;
+    };
     for (int l = 0; l < kPackWidth; ++l) {
-      const std::size_t c = static_cast<std::size_t>(p) * kPackWidth + static_cast<std::size_t>(l);
+      const std::size_t c = p * kPackWidth + static_cast<std::size_t>(l);
       if (weight_[c] == 0.0f) continue;
-      // The lane's solids and weights: the one owner, or the shared record's list.
       const std::int32_t o = owner_[c];
-      const SharedCell single{1, {o}, {weight_[c]}};
-      const SharedCell& cell = o >= 0 ? single : shared(o);
+      if (o >= 0) {
+        if (const int slot = slot_of(o); slot >= 0)
+          pack.weight[slot][l] = weight_[c];
+        else
+          pack.others |= static_cast<std::uint8_t>(1u << l);
+        continue;
+      }
+      const SharedCell& cell = shared(o);
       float w[kSolids] = {};
       bool listed = true;  // every solid of the lane is one of the pack's
-      for (int k = 0; k < cell.count; ++k) {
-        int slot = 0;
-        while (slot < pack.count && pack.solid[slot] != cell.solid[k]) ++slot;
-        if (slot == kSolids) {
+      for (int s = 0; s < cell.count; ++s) {
+        const int slot = slot_of(cell.solid[s]);
+        if (slot < 0)
           listed = false;
-          continue;
-        }
-        if (slot == pack.count) pack.solid[pack.count++] = cell.solid[k];
-        w[slot] = cell.weight[k];
+        else
+          w[slot] = cell.weight[s];
       }
       if (listed)
         for (int slot = 0; slot < kSolids; ++slot) pack.weight[slot][l] = w[slot];
       else
         pack.others |= static_cast<std::uint8_t>(1u << l);
     }
-    packs_[static_cast<std::size_t>(p)] = pack;
-    stale_[static_cast<std::size_t>(p)] = 0;
+    packs_[p] = pack;
+    stale_[p] = 0;
   }
   stale_list_.clear();
 }

@@ -5,8 +5,9 @@
 // write per population and cell: 2 Q 8 bytes per cell update in double
 // precision, the figure `oobleck bench fluid` compares against memory bandwidth.
 // Halos of current() must have been filled (Boundaries.hpp). When the lattice
-// carries a SolidCoverage, the collision includes its solid term and writes
-// back the momentum each cell hands to the solids. With `wrap_x`
+// carries a SolidCoverage, the collision includes its solid term, with the
+// solid velocities from the bodies' rigid motions, and deposits the momentum
+// each cell hands over on the bodies covering it (SolidExchange.hpp). With `wrap_x`
 // the sweep also fills the x ghosts of next() for a periodic x axis, from the
 // values it holds in registers, so HaloFill can skip that strided pass.
 #include "framework/fluid/Collision.hpp"

@@ -55,7 +55,8 @@ add_dependencies(oobleck_tests oobleck probe_plugin clash_plugin abi_mismatch_pl
 # ctest -j runs tests side by side: one OpenMP thread each, so that they do
 # not oversubscribe the cores (the threaded paths are run by the CLI tests).
 catch_discover_tests(oobleck_tests TEST_SPEC "~[slow]" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
-catch_discover_tests(oobleck_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " PROPERTIES LABELS slow)
+catch_discover_tests(oobleck_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " PROPERTIES LABELS slow ENVIRONMENT
+                     "OMP_NUM_THREADS=1")
 
 # The Python tools end to end (tools/sweep, tools/rheology, tools/speed_accuracy).
 add_test(NAME "tools: a sweep collects its runs and tools/rheology draws the paper's figures"

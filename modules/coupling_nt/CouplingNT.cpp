@@ -328,17 +328,17 @@ std::string CouplingNT::describe(Phase phase) const {
   std::ostringstream s;
   if (phase == Phase::couple_prepare) {
     s << "solid fraction per cell (" << lines_ << "x" << lines_ << " exact lines on cut cells), "
-      << (weighting_b2_ ? "B2" : "B1") << " weights, solid velocity; bodies mapped ";
+      << (weighting_b2_ ? "B2" : "B1") << " weights, rigid motion per body; bodies mapped ";
     if (remap_distance_ > 0.0)
       s << "anew once moved " << remap_distance_ << " dx";
     else
       s << "every step";
   } else
-    s << "hydrodynamic force and torque on each body from the solid term ("
+    s << "hydrodynamic force, torque and first moment on each body, as the collision's solid term ("
       << (operator_ == fluid::SolidOperator::sc1   ? "SC1"
           : operator_ == fluid::SolidOperator::sc2 ? "SC2"
                                                    : "SC3")
-      << ")";
+      << ") deposited them";
   return s.str();
 }
 

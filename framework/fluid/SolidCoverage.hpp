@@ -150,7 +150,6 @@ class SolidCoverage {
 
   // ---- per solid ----
   void resize_solids(std::size_t n, int threads);
-  std::size_t solids() const { return motion_.size(); }
   RigidMotion& motion(std::size_t s) { return motion_[s]; }
   const RigidMotion& motion(std::size_t s) const { return motion_[s]; }
   /// The Lees-Edwards state the images above (+) and below (-) are seen at.

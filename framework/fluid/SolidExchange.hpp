@@ -37,6 +37,18 @@ inline void share_out(const SolidCoverage& coverage, LoadPool& loads, std::int32
   }
 }
 
+/// The momentum F that covered interior cell (x, y, z), array index i,
+/// handed over, deposited on its one solid or shared out among several.
+template <int Solid>
+inline void deposit_cell(const SolidCoverage& coverage, LoadPool& loads, std::ptrdiff_t i, int x, int y, int z,
+                         const double F[3], const double u_mean[3], double rho) {
+  const std::int32_t owner = coverage.owner()[i];
+  if (owner < 0) return share_out<Solid>(coverage, loads, owner, x, y, z, F, u_mean, rho);
+  double arm[3], u[3];
+  coverage.arm_and_velocity(static_cast<std::size_t>(owner), x, y, z, arm, u);
+  loads[owner].add(arm, F);
+}
+
 template <class T, int Solid>
 class SolidExchange;
 
@@ -45,31 +57,19 @@ template <int Solid>
 class SolidExchange<double, Solid> {
  public:
   /// False when the cell is pure fluid.
-  bool gather(const SolidCoverage& coverage, std::ptrdiff_t i, int x, int y, int z, SolidCell<double>& cell) {
+  bool gather(const SolidCoverage& coverage, std::ptrdiff_t i, int x, int y, int z, SolidCell<double>& cell) const {
     if (coverage.weight()[i] == 0.0f) return false;
-    owner_ = coverage.owner()[i];
     double u[3];
-    if (owner_ >= 0) {
-      coverage.arm_and_velocity(static_cast<std::size_t>(owner_), x, y, z, arm_, u);
-      cell.weight = coverage.weight()[i];
-    } else {
-      cell.weight = coverage.mean_velocity(i, x, y, z, u);
-    }
+    cell.weight = coverage.mean_velocity(i, x, y, z, u);
     cell.ux = u[0], cell.uy = u[1], cell.uz = u[2];
     return true;
   }
 
-  void deposit(const SolidCoverage& coverage, std::ptrdiff_t, int x, int y, int z, const SolidCell<double>& cell,
+  void deposit(const SolidCoverage& coverage, std::ptrdiff_t i, int x, int y, int z, const SolidCell<double>& cell,
                LoadPool& loads) const {
-    const double F[3] = {cell.fx, cell.fy, cell.fz};
-    if (owner_ >= 0) return loads[owner_].add(arm_, F);
-    const double u[3] = {cell.ux, cell.uy, cell.uz};
-    share_out<Solid>(coverage, loads, owner_, x, y, z, F, u, cell.rho);
+    const double F[3] = {cell.fx, cell.fy, cell.fz}, u[3] = {cell.ux, cell.uy, cell.uz};
+    deposit_cell<Solid>(coverage, loads, i, x, y, z, F, u, cell.rho);
   }
-
- private:
-  std::int32_t owner_ = 0;
-  double arm_[3]{};
 };
 
 /// A pack of kPackWidth cells along x.
@@ -119,14 +119,7 @@ class SolidExchange<Pack, Solid> {
     for (unsigned bits = pack_->others; bits != 0; bits &= bits - 1) {
       const int l = __builtin_ctz(bits);
       const double Fl[3] = {F[0][l], F[1][l], F[2][l]}, u[3] = {cell.ux[l], cell.uy[l], cell.uz[l]};
-      const std::int32_t owner = coverage.owner()[i + l];
-      if (owner < 0) {
-        share_out<Solid>(coverage, loads, owner, x + l, y, z, Fl, u, cell.rho[l]);
-      } else {
-        double arm[3], us[3];
-        coverage.arm_and_velocity(static_cast<std::size_t>(owner), x + l, y, z, arm, us);
-        loads[owner].add(arm, Fl);
-      }
+      deposit_cell<Solid>(coverage, loads, i + l, x + l, y, z, Fl, u, cell.rho[l]);
       F[0][l] = F[1][l] = F[2][l] = 0.0;
     }
     // F_k = B_k (G - K u_k), G = F / sum B + K u_mean, for all but the first solid, which takes the rest.

@@ -107,6 +107,7 @@ void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
             const std::ptrdiff_t i = row + x;
             Pack f[Q];
             static_for<0, Q>([&](auto q) { __builtin_prefetch(from[q] + i + kPrefetchCells, 0, 0); });
+            // PackSolids take 112 bytes per pack, so they are fetched further ahead.
             if constexpr (Solid != 0) __builtin_prefetch(coverage->packs() + (i + kPrefetchCells * 4) / W, 0, 0);
             static_for<0, Q>([&](auto q) { f[q] = load<Pack>(from[q] + i); });
             if (Solid != 0 && covered[p])

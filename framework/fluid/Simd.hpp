@@ -2,6 +2,9 @@
 // A pack of doubles as wide as the target's vector registers (GCC/Clang
 // vector extensions), with unaligned loads, and stores that may bypass the
 // cache. Kernels written on a value type T work on `double` and on `Pack`.
+#include <array>
+#include <bit>
+#include <cstdint>
 #include <cstring>
 #include <type_traits>
 #include <utility>
@@ -76,6 +79,35 @@ inline __attribute__((always_inline)) void static_for(F&& f) {
     f(std::integral_constant<int, Begin>{});
     static_for<Begin + Step, End, Step>(std::forward<F>(f));
   }
+}
+
+/// The lane sums s[k] = sum_l v[k][l] of N packs, kPackWidth at a time by a
+/// transposing tree: level h adds, within blocks of 2h lanes, the halves of
+/// two packs into one, so kPackWidth packs take kPackWidth - 1 additions of
+/// whole packs where one at a time they would take that many each.
+template <std::size_t N>
+inline __attribute__((always_inline)) std::array<double, N> lane_sums(const Pack (&v)[N]) {
+  constexpr int W = kPackWidth;
+  using Index = std::int64_t __attribute__((vector_size(sizeof(Pack))));
+  std::array<double, N> sums;
+  for (std::size_t first = 0; first < N; first += W) {
+    Pack tree[W];
+    for (int k = 0; k < W; ++k) tree[k] = first + k < N ? v[first + k] : Pack{};
+    static_for<0, std::bit_width(unsigned{W}) - 1>([&](auto level) {
+      constexpr int h = 1 << decltype(level)::value;
+      Index low, high;  // lane l of the sum: lanes l, l + h of the first pack, or l - h, l of the second
+      for (int l = 0; l < W; ++l) {
+        const bool first_half = l % (2 * h) < h;
+        low[l] = first_half ? l : W + l - h;
+        high[l] = first_half ? l + h : W + l;
+      }
+      for (int m = 0; m < W / (2 * h); ++m)
+        tree[m] = __builtin_shuffle(tree[2 * m], tree[2 * m + 1], low) +
+                  __builtin_shuffle(tree[2 * m], tree[2 * m + 1], high);
+    });
+    for (int k = 0; k < W && first + k < N; ++k) sums[first + k] = tree[0][k];
+  }
+  return sums;
 }
 
 /// acc += c v for a lattice velocity component c in {-1, 0, 1}, without

@@ -62,6 +62,13 @@ void SolidCoverage::refresh() {
   stale_list_.clear();
 }
 
+void SolidCoverage::clear() {
+  std::fill(weight_.begin(), weight_.end(), 0.0f);
+  shared_.clear(), free_.clear();
+  for (std::size_t p = 0; p < packs_.size(); ++p)
+    if (packs_[p].count != 0) touch(p * kPackWidth);
+}
+
 void SolidCoverage::resize_solids(std::size_t n, int threads) {
   motion_.assign(n, {});
   loads_.assign(static_cast<std::size_t>(std::max(threads, 1)), {});

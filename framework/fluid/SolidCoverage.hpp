@@ -17,9 +17,8 @@
 // velocity, so in a shared cell solid s receives exactly
 //   F_s = B_s (G - K u_s),  G = F / sum B_s + K u_mean,  K = k rho,
 // k = 1 for SC1 and SC2, 2 for SC3; the F_s add up to F. Each thread of the
-// sweep sums into its own loads, lane by lane, and only for the solids its
-// cells touch (no atomics; fixed order at a fixed thread count); the
-// coupling module adds them up.
+// sweep sums into its own loads, and only for the solids its cells touch (no atomics; fixed order at a fixed thread
+// count); the coupling module adds them up.
 //
 // The coupling module fills the inputs and reads the outputs; the fluid's
 // stream-collide sweep uses and writes them (SolidExchange.hpp), so neither
@@ -46,17 +45,26 @@ struct RigidMotion {
   double spin[3]{};
 };
 
-/// What the collision handed to one solid, per lane of a pack (the sweep
-/// adds whole packs; whoever reads it sums the lanes): force F and its first
-/// moment, moment[3 i + j] = sum over cells of (x - X)_i F_j.
-struct alignas(64) SolidLoad {
-  double force[3][kPackWidth]{};
-  double moment[9][kPackWidth]{};
-  /// Adds one cell's F at arm x - X, in lane 0.
+/// What the collision handed to one solid: force F and its first moment,
+/// moment[3 i + j] = sum over cells of (x - X)_i F_j.
+struct SolidLoad {
+  double force[3]{};
+  double moment[9]{};
+  /// Adds one cell's F at arm x - X.
   void add(const double arm[3], const double F[3]) {
     for (int j = 0; j < 3; ++j) {
-      force[j][0] += F[j];
-      for (int i = 0; i < 3; ++i) moment[3 * i + j][0] += arm[i] * F[j];
+      force[j] += F[j];
+      for (int i = 0; i < 3; ++i) moment[3 * i + j] += arm[i] * F[j];
+    }
+  }
+  /// Adds cells along x with arms (x_c - X, dy, dz), given their sum F_j and
+  /// their sum (x_c - X) F_j.
+  void add_along_x(const double F[3], const double xF[3], double dy, double dz) {
+    for (int j = 0; j < 3; ++j) {
+      force[j] += F[j];
+      moment[j] += xF[j];
+      moment[3 + j] += dy * F[j];
+      moment[6 + j] += dz * F[j];
     }
   }
 };
@@ -139,12 +147,8 @@ class SolidCoverage {
   void cover(std::ptrdiff_t cell, std::int32_t solid, float weight);
   /// Removes solid s from the cell.
   void uncover(std::ptrdiff_t cell, std::int32_t solid);
-  /// Removes every solid from the cell; once all cells are empty, forget_shared().
-  void empty(std::ptrdiff_t cell) {
-    weight_[static_cast<std::size_t>(cell)] = 0.0f;
-    touch(static_cast<std::size_t>(cell));
-  }
-  void forget_shared() { shared_.clear(), free_.clear(); }
+  /// Removes every solid from every cell.
+  void clear();
   /// Brings pack() up to date with the cells covered and uncovered since the last call.
   void refresh();
 

@@ -9,8 +9,9 @@
 // velocities u_s = V + Omega x (x - X) lane-parallel (the arm changes only in
 // x along the pack), the mean B-weighted velocity, and after the collision
 // the exact shares F_k = B_k (G - K u_k), the first solid taking F minus the
-// others, which it adds with their moments to the solids' loads in whole
-// packs. The rare lanes of yet another solid go lane by lane.
+// others; each solid's shares and their moments are summed over the lanes
+// together (lane_sums, Simd.hpp) and added to its load, twelve numbers. The
+// rare lanes of yet another solid go lane by lane.
 #include <cstdint>
 #include <type_traits>
 
@@ -173,14 +174,11 @@ class SolidExchange<Pack, Solid> {
     double dy, dz, ux;
   };
   Pack velocity(int k, int a) const { return a == 0 ? Pack{} + rigid_[k].ux : a == 1 ? rigid_[k].uy : rigid_[k].uz; }
-  /// F and its moment (x - X) (x) F, added to a solid's load.
+  /// The lanes' F and moment (x - X) (x) F, added to a solid's load.
   static void add(SolidLoad& into, const Rigid& r, const Pack F[3]) {
-    for (int b = 0; b < 3; ++b) {
-      store(into.force[b], load<Pack>(into.force[b]) + F[b]);
-      store(into.moment[b], load<Pack>(into.moment[b]) + r.ax * F[b]);
-      store(into.moment[3 + b], load<Pack>(into.moment[3 + b]) + r.dy * F[b]);
-      store(into.moment[6 + b], load<Pack>(into.moment[6 + b]) + r.dz * F[b]);
-    }
+    const Pack terms[6] = {F[0], F[1], F[2], r.ax * F[0], r.ax * F[1], r.ax * F[2]};
+    const std::array<double, 6> s = lane_sums(terms);
+    into.add_along_x(&s[0], &s[3], r.dy, r.dz);
   }
 
   static constexpr int kSolids = PackSolids::kSolids;

@@ -228,9 +228,7 @@ void CouplingNT::remap(Simulation& sim, bool at_present_pose) {
   const double offset = offset_at(sim.domain(), sim.clock().time());
   fluid::SolidCoverage& coverage = *sim.lattice().solid();
   if (std::all_of(remapped_.begin(), remapped_.end(), [](char r) { return r != 0; })) {
-    for (const Mapping& m : mapping_)
-      for (const Cover& c : m.covers) coverage.empty(c.cell);
-    coverage.forget_shared();
+    coverage.clear();
   } else {
     for (std::size_t body = 0; body < b.size(); ++body)
       if (remapped_[body])
@@ -281,7 +279,7 @@ void CouplingNT::hand_out_forces(Simulation& sim) {
     b.force_fluid[body].setZero();
     b.moment_fluid[body].setZero();
   }
-  // What each thread's share of the sweep deposited, in thread order, lanes added up.
+  // What each thread's share of the sweep deposited, in thread order.
   for (int t = 0; t < threads; ++t) {
     const fluid::LoadPool& pool = coverage.loads(t);
     const auto touched = pool.touched();
@@ -290,9 +288,8 @@ void CouplingNT::hand_out_forces(Simulation& sim) {
       const auto body = static_cast<std::size_t>(touched[k]);
       const fluid::SolidLoad& load = pool.load(k);
       for (int i = 0; i < 3; ++i) {
-        for (double f : load.force[i]) b.force_fluid[body][i] += f;
-        for (int j = 0; j < 3; ++j)
-          for (double m : load.moment[3 * i + j]) b.moment_fluid[body](i, j) += m;
+        b.force_fluid[body][i] += load.force[i];
+        for (int j = 0; j < 3; ++j) b.moment_fluid[body](i, j) += load.moment[3 * i + j];
       }
     }
   }

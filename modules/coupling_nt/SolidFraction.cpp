@@ -8,19 +8,17 @@
 namespace oobleck {
 namespace {
 
-/// Adds weight * |[a, b) n [x, x + 1)| to row[x - x_lo] for the cells the
-/// chord crosses (it lies within the row): the end cells get their parts,
-/// the cells between the whole weight.
-void share_out(double a, double b, int x_lo, double weight, double* row) {
-  const int first = static_cast<int>(std::floor(a)), last = static_cast<int>(std::floor(b));
-  double* cell = row - x_lo;
-  if (first == last) {
-    cell[first] += weight * (b - a);
-    return;
+/// Adds weight * |[a, b) n [x, x + 1)| to row[x - x_lo] for the `cells`
+/// cells of the row: the cells the chord ends in get their parts, those
+/// between the whole weight, the others nothing. Written without branches
+/// over the whole row, which vectorises; a loop over the chord's own cells
+/// does less work, but with a mispredicted branch or two per line it took
+/// twice as long (`perf` on `oobleck bench coupling`).
+void share_out(double a, double b, int x_lo, int cells, double weight, double* row) {
+  for (int x = 0; x < cells; ++x) {
+    const double left = x_lo + x;
+    row[x] += weight * std::max(0.0, std::min(b, left + 1.0) - std::max(a, left));
   }
-  cell[first] += weight * (first + 1.0 - a);
-  for (int x = first + 1; x < last; ++x) cell[x] += weight;
-  cell[last] += weight * (b - last);
 }
 
 }  // namespace
@@ -49,7 +47,7 @@ void solid_fractions(const Eigen::Vector3i& lo, const Eigen::Vector3i& size, std
           }
           if (n == 0) continue;
           if (n == 1) {
-            share_out(chords[0].first, chords[0].second, lo.x(), weight, row);
+            share_out(chords[0].first, chords[0].second, lo.x(), size.x(), weight, row);
             continue;
           }
           // Merge the chords of the body's spheres: overlaps count once.
@@ -57,12 +55,12 @@ void solid_fractions(const Eigen::Vector3i& lo, const Eigen::Vector3i& size, std
           double a = chords[0].first, b = chords[0].second;
           for (std::size_t i = 1; i < n; ++i) {
             if (chords[i].first > b) {
-              share_out(a, b, lo.x(), weight, row);
+              share_out(a, b, lo.x(), size.x(), weight, row);
               a = chords[i].first;
             }
             b = std::max(b, chords[i].second);
           }
-          share_out(a, b, lo.x(), weight, row);
+          share_out(a, b, lo.x(), size.x(), weight, row);
         }
       }
     }

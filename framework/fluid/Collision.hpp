@@ -22,6 +22,14 @@
 //   SC3: Omega^s_q = [f_qbar - f^eq_qbar(u_s)] - [f_q - f^eq_q(u_s)]
 // (SC2 with omega+ on the symmetric, omega- on the antisymmetric part), and
 // the momentum handed to the solid F_s = -sum_q c_q B Omega^s_q.
+//
+// Each operator's parts are Omega^s+- = a+- f+- + b+- f^eq+-(u) + c+- f^eq+-(u_s)
+// (SolidTerm), so a covered cell relaxes like the fluid with coefficients
+// set once per cell: f_q <- f_q - D+ - D-, f_qbar <- f_qbar - D+ + D-,
+//   D+- = P+- f+- + Q+- f^eq+-(u) + R+- f^eq+-(u_s),
+//   P = (1 - B) omega - B a,  Q = -(1 - B) omega - B b,  R = -B c,
+// and, as sum_q c_q f^eq_q(u) = rho u on the lattice, the momentum in closed form
+//   F_s = -B [a- j + b- rho u + c- rho u_s],  j = sum_q c_q f_q.
 #include "framework/fluid/Simd.hpp"
 
 namespace oobleck::fluid {
@@ -42,6 +50,24 @@ struct SolidCell {
   T fx{}, fy{}, fz{}, rho{};  // out: momentum handed to the solid, density
 };
 
+/// Operator SC<Solid>'s Omega^s = a f + b f^eq(u) + c f^eq(u_s), on the
+/// symmetric (plus) and antisymmetric (minus) parts (Owen et al. 2011, eqs. 28, 29, 33).
+struct SolidTerm {
+  double a, b, c;
+  template <int Solid>
+  static SolidTerm plus(const Relaxation& r) {
+    if constexpr (Solid == 1) return {0.0, -1.0, 1.0};
+    if constexpr (Solid == 2) return {-r.omega_plus, r.omega_plus - 1.0, 1.0};
+    return {0.0, 0.0, 0.0};
+  }
+  template <int Solid>
+  static SolidTerm minus(const Relaxation& r) {
+    if constexpr (Solid == 1) return {-2.0, 1.0, 1.0};
+    if constexpr (Solid == 2) return {-r.omega_minus, r.omega_minus - 1.0, 1.0};
+    return {-2.0, 0.0, 2.0};
+  }
+};
+
 /// Relaxes the populations f[0..Q) in place. `Forced` adds the Guo source
 /// for the uniform force density (fx, fy, fz); `Solid` the solid term.
 template <class S, bool Forced, int Solid = 0, class T>
@@ -55,90 +81,81 @@ inline __attribute__((always_inline)) void collide_trt(T* f, const Relaxation& r
     add_scaled<S::c[q][1]>(jy, f[q]);
     add_scaled<S::c[q][2]>(jz, f[q]);
   });
-  if constexpr (Forced) {
-    jx += 0.5 * fx;
-    jy += 0.5 * fy;
-    jz += 0.5 * fz;
-  }
   const T inv_rho = 1.0 / rho;
-  const T ux = jx * inv_rho, uy = jy * inv_rho, uz = jz * inv_rho;
+  const T ux = (Forced ? jx + 0.5 * fx : jx) * inv_rho, uy = (Forced ? jy + 0.5 * fy : jy) * inv_rho,
+          uz = (Forced ? jz + 0.5 * fz : jz) * inv_rho;
   const T usq = 1.5 * (ux * ux + uy * uy + uz * uz);
   const double op = r.omega_plus, om = r.omega_minus;
   const double source_plus = 1.0 - 0.5 * op, source_minus = 1.0 - 0.5 * om;
   T uF{};
   if constexpr (Forced) uF = ux * fx + uy * fy + uz * fz;
 
-  // The solid's equilibrium, and the share (1 - B) of the fluid collision.
-  [[maybe_unused]] T B{}, keep{}, ssq{}, Fx{}, Fy{}, Fz{};
-  if constexpr (Solid != 0) {
-    B = solid->weight;
-    keep = 1.0 - B;
-    ssq = 1.5 * (solid->ux * solid->ux + solid->uy * solid->uy + solid->uz * solid->uz);
-  }
-
-  {
+  if constexpr (Solid == 0) {
     const T eq = S::w[0] * rho * (1.0 - usq);
     T d = op * (f[0] - eq);
     if constexpr (Forced) d += (source_plus * S::w[0] * 3.0) * uF;
-    if constexpr (Solid == 0) {
-      f[0] -= d;
-    } else {
-      const T es = S::w[0] * rho * (1.0 - ssq);
-      T omega_s{};
-      if constexpr (Solid == 1) omega_s = es - eq;
-      if constexpr (Solid == 2) omega_s = es - f[0] + (1.0 - op) * (f[0] - eq);
-      f[0] += B * omega_s - keep * d;
-    }
-  }
-  static_for<1, S::Q, 2>([&](auto k_) {
-    constexpr int k = decltype(k_)::value;
-    constexpr double w = S::w[k];
-    T cu{};
-    add_scaled<S::c[k][0]>(cu, ux);
-    add_scaled<S::c[k][1]>(cu, uy);
-    add_scaled<S::c[k][2]>(cu, uz);
-    const T w_rho = w * rho;
-    const T eq_plus = w_rho * (1.0 + 4.5 * cu * cu - usq), eq_minus = 3.0 * w_rho * cu;
-    const T f_plus = 0.5 * (f[k] + f[k + 1]), f_minus = 0.5 * (f[k] - f[k + 1]);
-    T d_plus = op * (f_plus - eq_plus);
-    T d_minus = om * (f_minus - eq_minus);
-    if constexpr (Forced) {
-      const double cF = S::c[k][0] * fx + S::c[k][1] * fy + S::c[k][2] * fz;
-      d_plus -= (source_plus * w) * (9.0 * cF * cu - 3.0 * uF);
-      d_minus -= source_minus * w * 3.0 * cF;
-    }
-    if constexpr (Solid == 0) {
+    f[0] -= d;
+    static_for<1, S::Q, 2>([&](auto k_) {
+      constexpr int k = decltype(k_)::value;
+      constexpr double w = S::w[k];
+      T cu{};
+      add_scaled<S::c[k][0]>(cu, ux);
+      add_scaled<S::c[k][1]>(cu, uy);
+      add_scaled<S::c[k][2]>(cu, uz);
+      const T w_rho = w * rho;
+      const T eq_plus = w_rho * (1.0 + 4.5 * cu * cu - usq), eq_minus = 3.0 * w_rho * cu;
+      const T f_plus = 0.5 * (f[k] + f[k + 1]), f_minus = 0.5 * (f[k] - f[k + 1]);
+      T d_plus = op * (f_plus - eq_plus);
+      T d_minus = om * (f_minus - eq_minus);
+      if constexpr (Forced) {
+        const double cF = S::c[k][0] * fx + S::c[k][1] * fy + S::c[k][2] * fz;
+        d_plus -= (source_plus * w) * (9.0 * cF * cu - 3.0 * uF);
+        d_minus -= source_minus * w * 3.0 * cF;
+      }
       f[k] -= d_plus + d_minus;
       f[k + 1] -= d_plus - d_minus;
-    } else {
-      T cs{};
-      add_scaled<S::c[k][0]>(cs, solid->ux);
-      add_scaled<S::c[k][1]>(cs, solid->uy);
-      add_scaled<S::c[k][2]>(cs, solid->uz);
-      const T es_plus = w_rho * (1.0 + 4.5 * cs * cs - ssq), es_minus = 3.0 * w_rho * cs;
-      T s_plus{}, s_minus{};  // Omega^s = s_plus +- s_minus for q = k, kbar
-      if constexpr (Solid == 1) {
-        s_plus = es_plus - eq_plus;
-        s_minus = eq_minus + es_minus - 2.0 * f_minus;
-      } else if constexpr (Solid == 2) {
-        s_plus = es_plus - f_plus + (1.0 - op) * (f_plus - eq_plus);
-        s_minus = es_minus - f_minus + (1.0 - om) * (f_minus - eq_minus);
-      } else {
-        s_minus = 2.0 * (es_minus - f_minus);
+    });
+  } else {
+    const SolidTerm sp = SolidTerm::plus<Solid>(r), sm = SolidTerm::minus<Solid>(r);
+    const T B = solid->weight, keep = 1.0 - B;
+    const T sx = solid->ux, sy = solid->uy, sz = solid->uz;
+    const T ssq = 1.5 * (sx * sx + sy * sy + sz * sz);
+    // D+ = P+ f+ + w [E + Qc (c.u)^2 + Rc (c.u_s)^2], D- = P- f- + w [Qd c.u + Rd c.u_s]:
+    // P halved for f_k +- f_kbar, and rho and the equilibria's factors folded in.
+    const T Pp = 0.5 * (keep * op - B * sp.a), Qp = -(keep * op + B * sp.b) * rho, Rp = -B * sp.c * rho;
+    const T Pm = 0.5 * (keep * om - B * sm.a), Qd = -3.0 * (keep * om + B * sm.b) * rho, Rd = -3.0 * B * sm.c * rho;
+    const T E = Qp * (1.0 - usq) + Rp * (1.0 - ssq), Qc = 4.5 * Qp, Rc = 4.5 * Rp;
+    [[maybe_unused]] T keep_plus{}, keep_minus{};  // the fluid's share of the Guo source
+    if constexpr (Forced) keep_plus = keep * source_plus, keep_minus = keep * source_minus;
+
+    T d = 2.0 * Pp * f[0] + S::w[0] * E;
+    if constexpr (Forced) d += keep_plus * (S::w[0] * 3.0) * uF;
+    f[0] -= d;
+    static_for<1, S::Q, 2>([&](auto k_) {
+      constexpr int k = decltype(k_)::value;
+      constexpr double w = S::w[k];
+      T cu{}, cs{};
+      add_scaled<S::c[k][0]>(cu, ux);
+      add_scaled<S::c[k][1]>(cu, uy);
+      add_scaled<S::c[k][2]>(cu, uz);
+      add_scaled<S::c[k][0]>(cs, sx);
+      add_scaled<S::c[k][1]>(cs, sy);
+      add_scaled<S::c[k][2]>(cs, sz);
+      T d_plus = Pp * (f[k] + f[k + 1]) + w * (E + Qc * cu * cu + Rc * cs * cs);
+      T d_minus = Pm * (f[k] - f[k + 1]) + w * (Qd * cu + Rd * cs);
+      if constexpr (Forced) {
+        const double cF = S::c[k][0] * fx + S::c[k][1] * fy + S::c[k][2] * fz;
+        d_plus -= keep_plus * (w * (9.0 * cF * cu - 3.0 * uF));
+        d_minus -= keep_minus * (w * 3.0 * cF);
       }
-      f[k] += B * (s_plus + s_minus) - keep * (d_plus + d_minus);
-      f[k + 1] += B * (s_plus - s_minus) - keep * (d_plus - d_minus);
-      // F_s = -sum_q c_q B Omega^s_q: the pair contributes -2 c_k B s_minus.
-      const T pull = -2.0 * B * s_minus;
-      add_scaled<S::c[k][0]>(Fx, pull);
-      add_scaled<S::c[k][1]>(Fy, pull);
-      add_scaled<S::c[k][2]>(Fz, pull);
-    }
-  });
-  if constexpr (Solid != 0) {
-    solid->fx = Fx;
-    solid->fy = Fy;
-    solid->fz = Fz;
+      f[k] -= d_plus + d_minus;
+      f[k + 1] -= d_plus - d_minus;
+    });
+    // F_s = -B [a- j + b- rho u + c- rho u_s], j the momentum before the collision.
+    const T Ba = -B * sm.a, Bb = -B * sm.b * rho, Bc = -B * sm.c * rho;
+    solid->fx = Ba * jx + Bb * ux + Bc * sx;
+    solid->fy = Ba * jy + Bb * uy + Bc * sy;
+    solid->fz = Ba * jz + Bb * uz + Bc * sz;
     solid->rho = rho;
   }
 }

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "framework/core/Threads.hpp"
+
 namespace oobleck::fluid {
 
 SolidCoverage::SolidCoverage(std::size_t cells, std::array<int, 3> n, std::array<bool, 3> periodic, SolidOperator op)
@@ -85,28 +87,26 @@ std::size_t SolidCoverage::new_shared() {
   return shared_.size() - 1;
 }
 
-void SolidCoverage::cover(std::ptrdiff_t cell, std::int32_t solid, float weight) {
-  const auto c = static_cast<std::size_t>(cell);
-  touch(c);
+template <class NewRecord>
+bool SolidCoverage::enter(std::size_t c, std::int32_t solid, float weight, std::vector<SharedCell>& records,
+                          NewRecord new_record) {
   if (weight_[c] == 0.0f) {
     weight_[c] = weight;
     owner_[c] = solid;
-    return;
+    return true;
   }
   SharedCell* record;
   if (owner_[c] >= 0) {  // a second solid: the cell becomes shared
-    const std::size_t k = new_shared();
-    record = &shared_[k];
+    const std::size_t k = new_record();
+    record = &records[k];
     record->count = 1;
     record->solid[0] = owner_[c];
     record->weight[0] = weight_[c];
     owner_[c] = -1 - static_cast<std::int32_t>(k);
   } else {
-    record = &shared_[static_cast<std::size_t>(-1 - owner_[c])];
+    record = &records[static_cast<std::size_t>(-1 - owner_[c])];
   }
-  if (record->count == SharedCell::kMaxSolids)
-    throw std::runtime_error("solid coverage: more than " + std::to_string(SharedCell::kMaxSolids) +
-                             " bodies cover one lattice cell; the bodies overlap far more than contacts allow");
+  if (record->count == SharedCell::kMaxSolids) return false;
   int k = record->count++;
   for (; k > 0 && record->solid[k - 1] > solid; --k) {
     record->solid[k] = record->solid[k - 1];
@@ -115,6 +115,66 @@ void SolidCoverage::cover(std::ptrdiff_t cell, std::int32_t solid, float weight)
   record->solid[k] = solid;
   record->weight[k] = weight;
   weight_[c] = static_cast<float>(record->total());
+  return true;
+}
+
+namespace {
+
+[[noreturn]] void refuse_full_cell() {
+  throw std::runtime_error("solid coverage: more than " + std::to_string(SharedCell::kMaxSolids) +
+                           " bodies cover one lattice cell; the bodies overlap far more than contacts allow");
+}
+
+}  // namespace
+
+void SolidCoverage::cover(std::ptrdiff_t cell, std::int32_t solid, float weight) {
+  const auto c = static_cast<std::size_t>(cell);
+  touch(c);
+  if (!enter(c, solid, weight, shared_, [&] { return new_shared(); })) refuse_full_cell();
+}
+
+void SolidCoverage::cover_all(std::size_t n, const std::function<std::span<const CellCover>(std::size_t)>& covers_of) {
+  if (!shared_.empty()) throw std::logic_error("SolidCoverage::cover_all: the coverage is not cleared");
+  const std::size_t packs = packs_.size();
+#pragma omp parallel
+  {
+    const auto threads = static_cast<std::size_t>(team_size()), t = static_cast<std::size_t>(thread_id());
+#pragma omp single
+    if (entry_shares_.size() < threads) entry_shares_.resize(threads);
+    EntryShare& mine = entry_shares_[t];
+    mine.records.clear(), mine.cells.clear(), mine.stale.clear(), mine.full = false;
+    // This thread's cells [first, last): whole packs, so that it alone touches them.
+    const std::size_t first = packs * t / threads * kPackWidth, last = packs * (t + 1) / threads * kPackWidth;
+    for (std::size_t s = 0; s < n && !mine.full; ++s)
+      for (const CellCover& cover : covers_of(s)) {
+        const auto c = static_cast<std::size_t>(cover.cell);
+        if (c < first || c >= last) continue;
+        touch(c, mine.stale);
+        auto new_record = [&] {
+          mine.records.emplace_back(), mine.cells.push_back(c);
+          return mine.records.size() - 1;
+        };
+        if (!enter(c, static_cast<std::int32_t>(s), cover.weight, mine.records, new_record)) mine.full = true;
+      }
+#pragma omp barrier
+    // The threads' records one after the other in shared_, their cells pointed at them.
+    std::size_t offset = 0;
+    for (std::size_t u = 0; u < t; ++u) offset += entry_shares_[u].records.size();
+#pragma omp single
+    {
+      std::size_t total = 0;
+      for (std::size_t u = 0; u < threads; ++u) total += entry_shares_[u].records.size();
+      shared_.resize(total);
+      for (std::size_t u = 0; u < threads; ++u)
+        stale_list_.insert(stale_list_.end(), entry_shares_[u].stale.begin(), entry_shares_[u].stale.end());
+    }
+    for (std::size_t k = 0; k < mine.records.size(); ++k) {
+      shared_[offset + k] = mine.records[k];
+      owner_[mine.cells[k]] = -1 - static_cast<std::int32_t>(offset + k);
+    }
+  }
+  for (const EntryShare& share : entry_shares_)
+    if (share.full) refuse_full_cell();
 }
 
 void SolidCoverage::uncover(std::ptrdiff_t cell, std::int32_t solid) {

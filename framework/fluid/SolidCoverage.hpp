@@ -27,6 +27,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -114,6 +115,12 @@ struct SharedCell {
   }
 };
 
+/// One cell a solid covers, and its weight B_s > 0 there.
+struct CellCover {
+  std::int32_t cell;
+  float weight;
+};
+
 /// The solids of a pack of kPackWidth cells along x, as the sweep wants
 /// them: the first kSolids solids met in the pack with their weight in each
 /// lane (0 where they do not cover it), and the lanes (bit l: lane l) covered
@@ -149,6 +156,10 @@ class SolidCoverage {
   void uncover(std::ptrdiff_t cell, std::int32_t solid);
   /// Removes every solid from every cell.
   void clear();
+  /// Enters the covers of solids 0 .. n-1 (covers_of(s): solid s's) into the
+  /// cleared coverage, the cells shared out among the threads in whole
+  /// packs: each cell gets its solids in solid order, as by cover() one by one.
+  void cover_all(std::size_t n, const std::function<std::span<const CellCover>(std::size_t)>& covers_of);
   /// Brings pack() up to date with the cells covered and uncovered since the last call.
   void refresh();
 
@@ -198,10 +209,23 @@ class SolidCoverage {
 
  private:
   std::size_t new_shared();
-  void touch(std::size_t cell) {
+  /// Marks the cell's pack for refresh(), listing it in `stale` the first time.
+  void touch(std::size_t cell, std::vector<std::int32_t>& stale) {
     const std::size_t p = cell / kPackWidth;
-    if (!stale_[p]) stale_[p] = 1, stale_list_.push_back(static_cast<std::int32_t>(p));
+    if (!stale_[p]) stale_[p] = 1, stale.push_back(static_cast<std::int32_t>(p));
   }
+  void touch(std::size_t cell) { touch(cell, stale_list_); }
+  /// Adds solid s to cell c (touched already); a cell it makes shared gets
+  /// the record records[new_record()]. False if the cell is full.
+  template <class NewRecord>
+  bool enter(std::size_t c, std::int32_t solid, float weight, std::vector<SharedCell>& records, NewRecord new_record);
+  /// One thread's part of cover_all(): the shared records it made, their cells, the packs it touched.
+  struct EntryShare {
+    std::vector<SharedCell> records;
+    std::vector<std::size_t> cells;
+    std::vector<std::int32_t> stale;
+    bool full = false;
+  };
   SolidOperator op_;
   std::array<int, 3> n_;
   std::array<bool, 3> periodic_;
@@ -212,6 +236,7 @@ class SolidCoverage {
   std::vector<PackSolids> packs_;
   std::vector<std::uint8_t> stale_;  // per pack: changed since the last refresh()
   std::vector<std::int32_t> stale_list_;
+  std::vector<EntryShare> entry_shares_;
   std::vector<RigidMotion> motion_;
   std::vector<LoadPool> loads_;
   int load_threads_ = 0;

@@ -227,7 +227,8 @@ void CouplingNT::remap(Simulation& sim, bool at_present_pose) {
   const bodies::Bodies& b = sim.bodies();
   const double offset = offset_at(sim.domain(), sim.clock().time());
   fluid::SolidCoverage& coverage = *sim.lattice().solid();
-  if (std::all_of(remapped_.begin(), remapped_.end(), [](char r) { return r != 0; })) {
+  const bool all = std::all_of(remapped_.begin(), remapped_.end(), [](char r) { return r != 0; });
+  if (all) {
     coverage.clear();
   } else {
     for (std::size_t body = 0; body < b.size(); ++body)
@@ -246,9 +247,12 @@ void CouplingNT::remap(Simulation& sim, bool at_present_pose) {
     }
     map_body(sim, body, thread_id());
   }
-  for (std::size_t body = 0; body < b.size(); ++body)
-    if (remapped_[body])
-      for (const Cover& c : mapping_[body].covers) coverage.cover(c.cell, static_cast<std::int32_t>(body), c.weight);
+  if (all)
+    coverage.cover_all(b.size(), [&](std::size_t body) { return std::span<const Cover>(mapping_[body].covers); });
+  else
+    for (std::size_t body = 0; body < b.size(); ++body)
+      if (remapped_[body])
+        for (const Cover& c : mapping_[body].covers) coverage.cover(c.cell, static_cast<std::int32_t>(body), c.weight);
 }
 
 void CouplingNT::map_bodies(Simulation& sim, bool all) {

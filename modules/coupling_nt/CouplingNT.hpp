@@ -50,11 +50,8 @@ class CouplingNT final : public Module {
   void archive(StateArchive& archive) override;
 
  private:
-  /// One cell of a body's current mapping.
-  struct Cover {
-    std::int32_t cell;  // lattice index
-    float weight;       // B_s > 0
-  };
+  /// One cell of a body's current mapping: lattice index and B_s > 0.
+  using Cover = fluid::CellCover;
   /// A body's covers and the pose and Lees-Edwards offset they were computed at.
   struct Mapping {
     std::vector<Cover> covers;

@@ -1,0 +1,113 @@
+// The coverage of lattice cells by solids (SolidCoverage.hpp): entering
+// every solid's covers at once, the cells shared out among threads, gives
+// each cell the same solids and weights as entering them one by one, and a
+// cell covered by more solids than a record holds is refused either way.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <random>
+#include <stdexcept>
+#include <vector>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+#include "framework/fluid/SolidCoverage.hpp"
+
+using namespace oobleck::fluid;
+
+namespace {
+
+constexpr std::array<int, 3> kCells = {16, 6, 5};
+constexpr std::size_t kStride = 16 * 6 * 5;
+
+SolidCoverage empty_coverage() { return SolidCoverage(kStride, kCells, {true, true, true}, SolidOperator::sc1); }
+
+/// Solid s's covers: random distinct cells in increasing order, random weights.
+std::vector<std::vector<CellCover>> random_covers(int solids, std::mt19937& random) {
+  std::uniform_int_distribution<int> cell(0, static_cast<int>(kStride) - 1);
+  std::uniform_real_distribution<float> weight(0.05f, 0.6f);
+  std::vector<std::vector<CellCover>> covers(static_cast<std::size_t>(solids));
+  for (auto& of_solid : covers) {
+    std::vector<int> cells(60);
+    for (int& c : cells) c = cell(random);
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    for (int c : cells) of_solid.push_back({c, weight(random)});
+  }
+  return covers;
+}
+
+/// What the collision sees of a cell: its summed weight and, per solid, its weight.
+std::vector<std::pair<std::int32_t, float>> content(const SolidCoverage& coverage, std::size_t cell) {
+  if (coverage.weight()[cell] == 0.0f) return {};
+  const std::int32_t owner = coverage.owner()[cell];
+  if (owner >= 0) return {{owner, coverage.weight()[cell]}};
+  const SharedCell& record = coverage.shared(owner);
+  std::vector<std::pair<std::int32_t, float>> solids{{-1, coverage.weight()[cell]}};
+  for (int k = 0; k < record.count; ++k) solids.emplace_back(record.solid[k], record.weight[k]);
+  return solids;
+}
+
+void enter_all(SolidCoverage& coverage, const std::vector<std::vector<CellCover>>& covers, int threads) {
+#if defined(_OPENMP)
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+#endif
+  coverage.cover_all(covers.size(), [&](std::size_t s) { return std::span<const CellCover>(covers[s]); });
+#if defined(_OPENMP)
+  omp_set_num_threads(before);
+#endif
+}
+
+}  // namespace
+
+TEST_CASE("entering all covers at once, on one thread or three, fills the cells as one by one", "[unit][coupling]") {
+  std::mt19937 random(11);
+  const auto covers = random_covers(14, random);
+  SolidCoverage one_by_one = empty_coverage();
+  // One by one in a shuffled solid order: a cell's content must not depend on it.
+  std::vector<std::size_t> order(covers.size());
+  for (std::size_t s = 0; s < order.size(); ++s) order[s] = s;
+  std::shuffle(order.begin(), order.end(), random);
+  for (std::size_t s : order)
+    for (const CellCover& c : covers[s]) one_by_one.cover(c.cell, static_cast<std::int32_t>(s), c.weight);
+  one_by_one.refresh();
+
+  int shared = 0;
+  for (int threads : {1, 3}) {
+    SolidCoverage at_once = empty_coverage();
+    enter_all(at_once, covers, threads);
+    at_once.refresh();
+    INFO(threads << " threads");
+    for (std::size_t cell = 0; cell < kStride; ++cell) {
+      CHECK(content(at_once, cell) == content(one_by_one, cell));
+      shared += at_once.owner()[cell] < 0 && at_once.weight()[cell] > 0.0f;
+    }
+    for (std::size_t p = 0; p < kStride / kPackWidth; ++p) {
+      const PackSolids &a = at_once.packs()[p], &b = one_by_one.packs()[p];
+      CHECK(a.count == b.count);
+      CHECK(a.others == b.others);
+      CHECK(std::equal(a.solid, a.solid + a.count, b.solid));
+    }
+    // Cleared and entered again, the coverage is the same.
+    at_once.clear();
+    enter_all(at_once, covers, threads);
+    at_once.refresh();
+    for (std::size_t cell = 0; cell < kStride; ++cell) CHECK(content(at_once, cell) == content(one_by_one, cell));
+  }
+  CHECK(shared > 20);  // the random covers did overlap
+}
+
+TEST_CASE("a cell covered by more solids than a shared record holds is refused", "[unit][coupling]") {
+  const int too_many = SharedCell::kMaxSolids + 1;
+  std::vector<std::vector<CellCover>> covers(static_cast<std::size_t>(too_many), {{37, 0.1f}});
+  SolidCoverage at_once = empty_coverage();
+  CHECK_THROWS_WITH(enter_all(at_once, covers, 2), Catch::Contains("bodies cover one lattice cell"));
+  SolidCoverage one_by_one = empty_coverage();
+  CHECK_THROWS_WITH(
+      [&] {
+        for (int s = 0; s < too_many; ++s) one_by_one.cover(37, s, 0.1f);
+      }(),
+      Catch::Contains("bodies cover one lattice cell"));
+}

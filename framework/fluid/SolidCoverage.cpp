@@ -71,6 +71,15 @@ void SolidCoverage::clear() {
     if (packs_[p].count != 0) touch(p * kPackWidth);
 }
 
+void LoadPool::first_touch(std::int32_t s) {
+  const auto i = static_cast<std::size_t>(s);
+  stamp_[i] = sweep_;
+  slot_[i] = static_cast<std::int32_t>(touched_.size());
+  touched_.push_back(s);
+  if (loads_.size() < touched_.size()) loads_.emplace_back();
+  loads_[static_cast<std::size_t>(slot_[i])] = SolidLoad{};
+}
+
 void SolidCoverage::resize_solids(std::size_t n, int threads) {
   motion_.assign(n, {});
   loads_.assign(static_cast<std::size_t>(std::max(threads, 1)), {});

@@ -78,15 +78,10 @@ class LoadPool {
   /// Forgets the last sweep's loads.
   void begin() { ++sweep_, touched_.clear(); }
   /// Solid s's load in this sweep, zero at first touch.
-  SolidLoad& operator[](std::int32_t s) {
+  __attribute__((always_inline)) SolidLoad& operator[](std::int32_t s) {
     const auto i = static_cast<std::size_t>(s);
-    if (stamp_[i] != sweep_) {
-      stamp_[i] = sweep_;
-      slot_[i] = static_cast<std::int32_t>(touched_.size());
-      touched_.push_back(s);
-      if (loads_.size() < touched_.size()) loads_.emplace_back();
-      loads_[static_cast<std::size_t>(slot_[i])] = SolidLoad{};
-    }
+    if (stamp_[i] != sweep_) [[unlikely]]
+      first_touch(s);
     return loads_[static_cast<std::size_t>(slot_[i])];
   }
   /// The solids touched in this sweep, in first-touch order, and the load of the k-th.
@@ -94,6 +89,7 @@ class LoadPool {
   const SolidLoad& load(std::size_t k) const { return loads_[k]; }
 
  private:
+  void first_touch(std::int32_t s);
   std::vector<std::uint32_t> stamp_;
   std::vector<std::int32_t> slot_;
   std::uint32_t sweep_ = 0;

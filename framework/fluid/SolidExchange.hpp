@@ -175,7 +175,7 @@ class SolidExchange<Pack, Solid> {
   };
   Pack velocity(int k, int a) const { return a == 0 ? Pack{} + rigid_[k].ux : a == 1 ? rigid_[k].uy : rigid_[k].uz; }
   /// The lanes' F and moment (x - X) (x) F, added to a solid's load.
-  static void add(SolidLoad& into, const Rigid& r, const Pack F[3]) {
+  __attribute__((always_inline)) static void add(SolidLoad& into, const Rigid& r, const Pack F[3]) {
     const Pack terms[6] = {F[0], F[1], F[2], r.ax * F[0], r.ax * F[1], r.ax * F[2]};
     const std::array<double, 6> s = lane_sums(terms);
     into.add_along_x(&s[0], &s[3], r.dy, r.dz);

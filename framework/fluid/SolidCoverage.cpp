@@ -173,6 +173,10 @@ void SolidCoverage::cover_all(std::size_t n, const std::function<std::span<const
     {
       std::size_t total = 0;
       for (std::size_t u = 0; u < threads; ++u) total += entry_shares_[u].records.size();
+      // Room for the records the bodies' later moves add, so that the step
+      // loop does not copy them all to a larger block (a 20-step bench read
+      // +0.4 ms per step from that one copy).
+      shared_.reserve(2 * total);
       shared_.resize(total);
       for (std::size_t u = 0; u < threads; ++u)
         stale_list_.insert(stale_list_.end(), entry_shares_[u].stale.begin(), entry_shares_[u].stale.end());

@@ -61,7 +61,7 @@ catch_discover_tests(oobleck_tests TEST_SPEC "~[slow]" PROPERTIES ENVIRONMENT "O
 catch_discover_tests(oobleck_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " PROPERTIES LABELS slow ENVIRONMENT
                      "OMP_NUM_THREADS=1")
 
-# The Python tools end to end (tools/sweep, tools/rheology, tools/speed_accuracy).
+# The Python tools end to end (tools/sweep, tools/rheology, tools/speed_accuracy, tools/bench_ab).
 add_test(NAME "tools: a sweep collects its runs and tools/rheology draws the paper's figures"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties("tools: a sweep collects its runs and tools/rheology draws the paper's figures"
@@ -69,3 +69,5 @@ set_tests_properties("tools: a sweep collects its runs and tools/rheology draws 
 add_test(NAME "tools: speed_accuracy charts error against wall time"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_speed_accuracy.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties("tools: speed_accuracy charts error against wall time" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+add_test(NAME "tools: bench_ab alternates builds and reports each phase's median and range"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_ab.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})

@@ -145,11 +145,15 @@ void SolidCoverage::cover(std::ptrdiff_t cell, std::int32_t solid, float weight)
 void SolidCoverage::cover_all(std::size_t n, const std::function<std::span<const CellCover>(std::size_t)>& covers_of) {
   if (!shared_.empty()) throw std::logic_error("SolidCoverage::cover_all: the coverage is not cleared");
   const std::size_t packs = packs_.size();
+  std::size_t team = 0;
 #pragma omp parallel
   {
     const auto threads = static_cast<std::size_t>(team_size()), t = static_cast<std::size_t>(thread_id());
 #pragma omp single
-    if (entry_shares_.size() < threads) entry_shares_.resize(threads);
+    {
+      team = threads;
+      if (entry_shares_.size() < threads) entry_shares_.resize(threads);
+    }
     EntryShare& mine = entry_shares_[t];
     mine.records.clear(), mine.cells.clear(), mine.stale.clear(), mine.full = false;
     // This thread's cells [first, last): whole packs, so that it alone touches them.
@@ -186,8 +190,8 @@ void SolidCoverage::cover_all(std::size_t n, const std::function<std::span<const
       owner_[mine.cells[k]] = -1 - static_cast<std::int32_t>(offset + k);
     }
   }
-  for (const EntryShare& share : entry_shares_)
-    if (share.full) refuse_full_cell();
+  for (std::size_t t = 0; t < team; ++t)
+    if (entry_shares_[t].full) refuse_full_cell();
 }
 
 void SolidCoverage::uncover(std::ptrdiff_t cell, std::int32_t solid) {

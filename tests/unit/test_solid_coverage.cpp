@@ -101,13 +101,19 @@ TEST_CASE("entering all covers at once, on one thread or three, fills the cells 
 
 TEST_CASE("a cell covered by more solids than a shared record holds is refused", "[unit][coupling]") {
   const int too_many = SharedCell::kMaxSolids + 1;
-  std::vector<std::vector<CellCover>> covers(static_cast<std::size_t>(too_many), {{37, 0.1f}});
+  const auto cell = static_cast<std::int32_t>(kStride - 3);  // in the last of three threads' cells
+  std::vector<std::vector<CellCover>> covers(static_cast<std::size_t>(too_many), {{cell, 0.1f}});
   SolidCoverage at_once = empty_coverage();
-  CHECK_THROWS_WITH(enter_all(at_once, covers, 2), Catch::Contains("bodies cover one lattice cell"));
+  CHECK_THROWS_WITH(enter_all(at_once, covers, 3), Catch::Contains("bodies cover one lattice cell"));
+  // Cleared, the same coverage takes covers that fit, on fewer threads than refused them.
+  at_once.clear();
+  covers.pop_back();
+  CHECK_NOTHROW(enter_all(at_once, covers, 1));
+  CHECK(at_once.shared(at_once.owner()[cell]).count == SharedCell::kMaxSolids);
   SolidCoverage one_by_one = empty_coverage();
   CHECK_THROWS_WITH(
       [&] {
-        for (int s = 0; s < too_many; ++s) one_by_one.cover(37, s, 0.1f);
+        for (int s = 0; s < too_many; ++s) one_by_one.cover(cell, s, 0.1f);
       }(),
       Catch::Contains("bodies cover one lattice cell"));
 }

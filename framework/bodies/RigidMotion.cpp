@@ -16,6 +16,12 @@ void rotate_about_axis(int k, double s, Eigen::Quaterniond& q, Eigen::Vector3d& 
 }  // namespace
 
 void rotate_free(Eigen::Quaterniond& q, const Eigen::Vector3d& L, const Eigen::Vector3d& inertia, double h) {
+  if (inertia[0] == inertia[1] && inertia[1] == inertia[2]) {
+    // Equal moments (a sphere): omega = L / I is constant, the exact flow is one turn about L.
+    const double turn = h * L.norm() / inertia[0];
+    if (turn > 0.0) q = (Eigen::Quaterniond(Eigen::AngleAxisd(turn, L.normalized())) * q).normalized();
+    return;
+  }
   Eigen::Vector3d pi = q.conjugate() * L;
   rotate_about_axis(0, 0.5 * h, q, pi, inertia);
   rotate_about_axis(1, 0.5 * h, q, pi, inertia);

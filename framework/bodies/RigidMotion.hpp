@@ -10,6 +10,9 @@
 // each a rotation of the body about its axis k by theta = s pi_k / I_k
 // (q <- q (x) q_k(theta), pi <- R_k(theta)^T pi). It conserves |L| exactly,
 // keeps energy bounded for asymmetric bodies, and renormalises q each step.
+// A body with equal principal moments (a sphere) turns exactly instead:
+// omega = L / I is constant, q <- exp(h omega / 2) (x) q, one sine and cosine
+// where the splitting takes ten.
 // Prescribed bodies move at their given velocity and angular velocity.
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -4,7 +4,8 @@
 // polynomial on each piece, integrated by 5-point Gauss-Legendre, exact to
 // degree 9); torque-free rotation of an asymmetric rigid body conserves its
 // angular momentum exactly and its kinetic energy (Landau & Lifshitz,
-// Mechanics, sec. 37).
+// Mechanics, sec. 37); a body with equal principal moments turns uniformly
+// about its angular momentum at omega = L / I (ibid., sec. 33).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -104,6 +105,25 @@ TEST_CASE("a generated clump has the requested equivalent radius", "[clumps]") {
   CHECK(rod.equivalent_radius() == Approx(2.0).epsilon(1e-12));
   const double length = (rod.offsets.back() - rod.offsets.front()).norm() + 2 * rod.radii[0];
   CHECK(length / (2 * rod.radii[0]) == Approx(3.0).epsilon(1e-12));
+}
+
+TEST_CASE("a free sphere turns uniformly about its angular momentum", "[physics][clumps]") {
+  bodies::Bodies b;
+  bodies::BodyState state;
+  // Turned at the start, so that a rotation applied in the body's frame instead of space's would show.
+  state.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()));
+  state.angular_velocity = Eigen::Vector3d(0.02, -0.03, 0.05);
+  b.add(bodies::Shape::sphere(2.0), 1.0, state);
+  const Eigen::Quaterniond q0 = b.orientation[0];
+  const Eigen::Vector3d omega = state.angular_velocity;
+  const int steps = 1000;
+  for (int step = 0; step < steps; ++step) bodies::advance(b, 0.7);
+  // After t = 0.7 * steps the body has turned by |omega| t about omega (taken mod 2 pi by the quaternion).
+  const Eigen::Quaterniond expected =
+      Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * 0.7 * steps, omega.normalized())) * q0;
+  INFO("angle to the exact orientation " << expected.angularDistance(b.orientation[0]));
+  CHECK(expected.angularDistance(b.orientation[0]) < 1e-10);
+  CHECK((b.angular_velocity[0] - omega).norm() < 1e-14 * omega.norm());
 }
 
 TEST_CASE("a free asymmetric clump conserves angular momentum and energy", "[physics][clumps]") {

@@ -30,7 +30,10 @@ double max_radius(const Bodies& b) {
 bool NeighbourList::needs_rebuild(const Bodies& bodies, const Domain& domain, double time) const {
   if (built_at_.size() != bodies.sphere_count()) return true;
   double worst = 0.0;
-  for (std::size_t s = 0; s < bodies.sphere_count(); ++s) {
+  const auto n = static_cast<std::ptrdiff_t>(bodies.sphere_count());
+#pragma omp parallel for schedule(static) reduction(max : worst) if (n > 512)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const auto s = static_cast<std::size_t>(i);
     // Positions are compared through the nearest image, so wrapping is not
     // motion; a sphere that grew closes its gaps as if it had moved.
     worst = std::max(worst, domain.separation(built_at_[s], bodies.sphere_position[s], time).norm() +

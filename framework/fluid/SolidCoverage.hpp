@@ -17,8 +17,9 @@
 // velocity, so in a shared cell solid s receives exactly
 //   F_s = B_s (G - K u_s),  G = F / sum B_s + K u_mean,  K = k rho,
 // k = 1 for SC1 and SC2, 2 for SC3; the F_s add up to F. Each thread of the
-// sweep sums into its own loads, and only for the solids its cells touch (no atomics; fixed order at a fixed thread
-// count); the coupling module adds them up.
+// sweep sums into its own loads, and only for the solids its cells touch
+// (no atomics; fixed order at a fixed thread count); the coupling module
+// adds them up.
 //
 // The coupling module fills the inputs and reads the outputs; the fluid's
 // stream-collide sweep uses and writes them (SolidExchange.hpp), so neither

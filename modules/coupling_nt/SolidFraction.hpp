@@ -9,8 +9,7 @@
 //
 // The work is done per line of the body's bounding box rather than per
 // cell: one square root per sphere and line, whose chord is then shared out
-// to the cells it crosses, so cells deep inside or outside cost an addition
-// or nothing.
+// over the row of cells it lies in, branch-free (the cells it misses get 0).
 #include <Eigen/Core>
 #include <span>
 

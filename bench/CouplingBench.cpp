@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <vector>
 
+#include "bench/Median.hpp"
 #include "framework/bodies/NeighbourList.hpp"
 #include "framework/core/Run.hpp"
 
@@ -29,25 +31,39 @@ std::string with_bodies(double phi, double remap_distance) {
          ", gap: 0.04, seed: 1}\n  coupling_nt: {remap_distance: " + std::to_string(remap_distance) + "}\n";
 }
 
-/// Seconds per step of each "phase: module" over `steps` steps after a warm-up.
-std::map<std::string, double> profile(Run& run, int steps) {
-  for (int s = 0; s < 3; ++s) run.step();
-  std::map<std::string, double> before, per_step;
-  for (const auto& t : run.scheduler().timings())
-    before[std::string(phase_name(t.phase)) + ": " + t.module] = t.seconds;
-  for (int s = 0; s < steps; ++s) run.step();
-  for (const auto& t : run.scheduler().timings()) {
-    const std::string key = std::string(phase_name(t.phase)) + ": " + t.module;
-    per_step[key] = (t.seconds - before[key]) / steps;
-  }
-  return per_step;
-}
+/// Steps of each run per round (enough that a round holds the few steps in
+/// which many bodies are remapped at once), and before the first: the
+/// sweep's store choice (StoreChoice.hpp) times its first 8 sweeps.
+constexpr int kStepsPerRound = 5;
+constexpr int kWarmUpSteps = 10;
 
-double sum(const std::map<std::string, double>& m) {
-  double s = 0.0;
-  for (const auto& [k, v] : m) s += v;
+/// Seconds so far of each "phase: module", and their sum under "step".
+std::map<std::string, double> seconds_so_far(const Run& run) {
+  std::map<std::string, double> s;
+  for (const auto& t : run.scheduler().timings()) {
+    s[std::string(phase_name(t.phase)) + ": " + t.module] = t.seconds;
+    s["step"] += t.seconds;
+  }
   return s;
 }
+
+/// One variant of the box: its run and, per "phase: module", the seconds per step of each round.
+struct Variant {
+  Run run;
+  std::map<std::string, std::vector<double>> per_step;
+
+  /// Steps one round and returns its seconds per step.
+  double round() {
+    const auto before = seconds_so_far(run);
+    for (int s = 0; s < kStepsPerRound; ++s) run.step();
+    for (const auto& [key, seconds] : seconds_so_far(run)) {
+      const auto it = before.find(key);
+      per_step[key].push_back((seconds - (it == before.end() ? 0.0 : it->second)) / kStepsPerRound);
+    }
+    return per_step["step"].back();
+  }
+  double median_of(const std::string& key) const { return median(per_step.at(key)); }
+};
 
 }  // namespace
 
@@ -55,35 +71,45 @@ int bench_coupling(const CouplingBenchOptions& o) {
   std::printf(
       "oobleck bench coupling: 96 x 64 x 96 cells, Lees-Edwards shear, D3Q19 TRT; bodies a = 4 +- 0.2, phi = %.2f\n",
       o.volume_fraction);
-  Run fluid(Scenario::from_text(kFluid, "bench-fluid"));
+  Variant fluid{Run(Scenario::from_text(kFluid, "bench-fluid")), {}};
   const auto start = std::chrono::steady_clock::now();
-  Run coupled(Scenario::from_text(with_bodies(o.volume_fraction, 0.0), "bench-coupled"));
+  Variant coupled{Run(Scenario::from_text(with_bodies(o.volume_fraction, 0.0), "bench-coupled")), {}};
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  Run lagged(Scenario::from_text(with_bodies(o.volume_fraction, kRemapDistance), "bench-lagged"));
-  const auto& b = coupled.simulation().bodies();
+  Variant lagged{Run(Scenario::from_text(with_bodies(o.volume_fraction, kRemapDistance), "bench-lagged")), {}};
+  const auto& b = coupled.run.simulation().bodies();
   std::printf("%zu spheres packed in %.2f s (setup, once)\n", b.size(), setup);
 
-  const auto alone = profile(fluid, o.steps);
-  const auto with = profile(coupled, o.steps);
-  const auto with_lag = profile(lagged, o.steps);
-  std::printf("%-34s %14s %14s %14s\n", "phase: module", "fluid ms/step", "coupled", "remap 0.05 dx");
-  for (const auto& [key, seconds] : with) {
-    const auto it = alone.find(key);
-    std::printf("%-34s %14s %14.2f %14.2f\n", key.c_str(),
-                it == alone.end() ? "-" : std::to_string(it->second * 1e3).substr(0, 6).c_str(), seconds * 1e3,
-                with_lag.at(key) * 1e3);
+  // The three alternate round by round, so that all see the same state of a
+  // shared machine; the table gives medians over rounds, and the added cost
+  // is the median of the rounds' ratios.
+  for (Variant* v : {&fluid, &coupled, &lagged})
+    for (int s = 0; s < kWarmUpSteps; ++s) v->run.step();
+  std::vector<double> adds, adds_lagged;
+  for (int r = 0; r < o.rounds; ++r) {
+    const double base = fluid.round();
+    adds.push_back(coupled.round() / base - 1.0);
+    adds_lagged.push_back(lagged.round() / base - 1.0);
   }
-  const double base = sum(alone), total = sum(with), total_lag = sum(with_lag);
-  std::printf("%-34s %14.2f %14.2f %14.2f   coupling adds %.0f%% (%.0f%% with remap 0.05 dx)\n", "step", base * 1e3,
-              total * 1e3, total_lag * 1e3, 100.0 * (total - base) / base, 100.0 * (total_lag - base) / base);
+  std::printf("medians over %d rounds of %d steps each, alternated\n", o.rounds, kStepsPerRound);
+  std::printf("%-34s %14s %14s %14s\n", "phase: module", "fluid ms/step", "coupled", "remap 0.05 dx");
+  for (const auto& [key, seconds] : coupled.per_step) {
+    if (key == "step") continue;
+    const bool in_fluid = fluid.per_step.contains(key);
+    std::printf("%-34s %14s %14.2f %14.2f\n", key.c_str(),
+                in_fluid ? std::to_string(fluid.median_of(key) * 1e3).substr(0, 6).c_str() : "-",
+                coupled.median_of(key) * 1e3, lagged.median_of(key) * 1e3);
+  }
+  std::printf("%-34s %14.2f %14.2f %14.2f   coupling adds %.0f%% (%.0f%% with remap 0.05 dx)\n", "step",
+              fluid.median_of("step") * 1e3, coupled.median_of("step") * 1e3, lagged.median_of("step") * 1e3,
+              100.0 * median(adds), 100.0 * median(adds_lagged));
 
   // The neighbour list the contact modules will use: one build, and one check.
   bodies::NeighbourList list(0.4, 0.4);
   auto t0 = std::chrono::steady_clock::now();
-  list.build(b, coupled.simulation().domain(), coupled.simulation().clock().time());
+  list.build(b, coupled.run.simulation().domain(), coupled.run.simulation().clock().time());
   const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   t0 = std::chrono::steady_clock::now();
-  const bool stale = list.needs_rebuild(b, coupled.simulation().domain(), coupled.simulation().clock().time());
+  const bool stale = list.needs_rebuild(b, coupled.run.simulation().domain(), coupled.run.simulation().clock().time());
   const double check = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("neighbours: build %.2f ms (%zu pairs), rebuild check %.3f ms%s\n", build * 1e3, list.pairs().size(),
               check * 1e3, stale ? " (stale)" : "");

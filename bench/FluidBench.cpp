@@ -7,6 +7,7 @@
 #include <omp.h>
 #endif
 
+#include "bench/Median.hpp"
 #include "bench/MemoryBandwidth.hpp"
 #include "framework/core/Domain.hpp"
 #include "framework/fluid/Boundaries.hpp"
@@ -65,12 +66,6 @@ class FluidCase {
   fluid::Relaxation relaxation_;
   int steps_ = 2;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
 
 }  // namespace
 

@@ -14,7 +14,7 @@ const char* const kUsage = R"(usage:
   oobleck modules                                    registered modules and their parameters
   oobleck bench fluid [--size 64,128] [--threads 1,2] [--stencil D3Q19|D3Q27]
                       [--collision trt|bgk] [--seconds S] [--rounds N]
-  oobleck bench coupling [--rounds STEPS]          the paper's system: fluid alone vs with bodies
+  oobleck bench coupling [--rounds N]              the paper's system: fluid alone vs with bodies
   oobleck bench contacts [--rounds STEPS]          pair laws and sub-steps of the paper's system
 exit status: 0 success, 1 the run failed, 2 bad input, 128 + N stopped by signal N (checkpoint written)
 )";

@@ -121,7 +121,7 @@ int bench(const CommandLine& cl) {
   const std::string target = cl.positional.empty() ? "fluid" : cl.positional.front();
   if (target == "coupling") {
     bench::CouplingBenchOptions o;
-    if (cl.rounds) o.steps = *cl.rounds;
+    if (cl.rounds) o.rounds = *cl.rounds;
     return bench::bench_coupling(o);
   }
   if (target == "contacts") {

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <vector>
+
+#include "framework/core/Threads.hpp"
+#include "framework/fluid/Simd.hpp"
 
 namespace oobleck::fluid {
 namespace {
@@ -15,10 +19,8 @@ template <class S, class Visit>
 void for_each_cell(const Lattice& lat, Visit&& visit) {
   const double* f = lat.current();
   const std::size_t stride = lat.stride();
-  std::array<std::ptrdiff_t, S::Q> off{};
-  for (int q = 0; q < S::Q; ++q)
-    off[static_cast<std::size_t>(q)] =
-        static_cast<std::ptrdiff_t>(q) * static_cast<std::ptrdiff_t>(stride) - lat.offset(q);
+  const double* from[S::Q];  // from[q][i]: population q arriving at cell i
+  for (int q = 0; q < S::Q; ++q) from[q] = f + static_cast<std::size_t>(q) * stride - lat.offset(q);
   const Eigen::Vector3d F = lat.model().body_force;
   const double omega = 1.0 / lat.model().tau;
   const SolidCoverage* solid = lat.solid();
@@ -29,17 +31,20 @@ void for_each_cell(const Lattice& lat, Visit&& visit) {
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x) {
         const std::ptrdiff_t i = lat.index(x, y, z);
-        double rho = 0.0;
-        Eigen::Vector3d j = Eigen::Vector3d::Zero();
-        Eigen::Matrix3d pi = Eigen::Matrix3d::Zero();
-        for (int q = 0; q < S::Q; ++q) {
-          const double fq = f[i + off[static_cast<std::size_t>(q)]];
-          const Eigen::Vector3d c(S::c[q][0], S::c[q][1], S::c[q][2]);
+        // The moments with the lattice velocities as constants: no products with 0 or +-1.
+        double rho = 0.0, j[3]{}, m[6]{};  // m: xx, xy, xz, yy, yz, zz of sum_q f_q c_q c_q
+        static_for<0, S::Q>([&](auto q_) {
+          constexpr int q = decltype(q_)::value;
+          constexpr auto c = S::c[q];
+          const double fq = from[q][i];
           rho += fq;
-          j += fq * c;
-          pi += fq * c * c.transpose();
-        }
-        const Eigen::Vector3d u = (j + 0.5 * F) / rho;
+          add_scaled<c[0]>(j[0], fq), add_scaled<c[1]>(j[1], fq), add_scaled<c[2]>(j[2], fq);
+          add_scaled<c[0] * c[0]>(m[0], fq), add_scaled<c[0] * c[1]>(m[1], fq), add_scaled<c[0] * c[2]>(m[2], fq);
+          add_scaled<c[1] * c[1]>(m[3], fq), add_scaled<c[1] * c[2]>(m[4], fq), add_scaled<c[2] * c[2]>(m[5], fq);
+        });
+        Eigen::Matrix3d pi;
+        pi << m[0], m[1], m[2], m[1], m[3], m[4], m[2], m[4], m[5];
+        const Eigen::Vector3d u = (Eigen::Vector3d(j[0], j[1], j[2]) + 0.5 * F) / rho;
         pi -= rho * (u * u.transpose() + kCs2 * Eigen::Matrix3d::Identity());
         visit(x, y, z, rho, u, pi, weight != nullptr ? omega * (1.0 - std::min(double(weight[i]), 1.0)) : omega);
       }
@@ -68,24 +73,30 @@ Eigen::Matrix3d viscous_stress(const Eigen::Matrix3d& pi_neq, const Eigen::Vecto
 }  // namespace
 
 FluidTotals fluid_totals(const Lattice& lat) {
-  FluidTotals total;
   const Eigen::Vector3d F = lat.model().body_force;
+  // Each thread sums its own (static) share of the cells; the parts are added
+  // in thread order, so the totals do not change between runs on as many threads.
+  std::vector<FluidTotals> parts(static_cast<std::size_t>(thread_count()));
+  int threads = 1;
 #pragma omp parallel if (lat.interior_cells() >= kParallelCells)
   {
-    FluidTotals mine;
+    FluidTotals& mine = parts[static_cast<std::size_t>(thread_id())];
+#pragma omp single nowait
+    threads = team_size();
     dispatch(lat, [&](int, int, int, double rho, const Eigen::Vector3d& u, const Eigen::Matrix3d& pi, double omega) {
       mine.mass += rho;
       mine.momentum += rho * u;
       mine.kinetic_energy += 0.5 * rho * u.squaredNorm();
       mine.viscous_stress += viscous_stress(pi, u, F, omega);
     });
-#pragma omp critical
-    {
-      total.mass += mine.mass;
-      total.momentum += mine.momentum;
-      total.kinetic_energy += mine.kinetic_energy;
-      total.viscous_stress += mine.viscous_stress;
-    }
+  }
+  FluidTotals total;
+  for (int t = 0; t < threads; ++t) {
+    const FluidTotals& part = parts[static_cast<std::size_t>(t)];
+    total.mass += part.mass;
+    total.momentum += part.momentum;
+    total.kinetic_energy += part.kinetic_energy;
+    total.viscous_stress += part.viscous_stress;
   }
   return total;
 }

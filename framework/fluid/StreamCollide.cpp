@@ -22,8 +22,13 @@ constexpr int kPrefetchCells = 32;
 /// Packs per chunk of a row in the sweep with solids (its buffers stay in L1).
 constexpr int kChunkPacks = 8;
 
+/// The sweep over the interior cells. `flatten` inlines everything it calls
+/// (the unrolled lambdas of the collision and the lane sums included):
+/// GCC's limits otherwise depend on -march, and on a Sapphire Rapids target
+/// it called the lane sums out of line, spilling every pack around each
+/// call (-4 % on the coupled sweep, `tools/bench_ab`).
 template <class S, bool Forced, bool Streaming, int Solid>
-void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
+__attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
   constexpr int Q = S::Q;
   constexpr int W = kPackWidth;
   const double* src = lat.current();

@@ -20,7 +20,7 @@ SolidCoverage::SolidCoverage(std::size_t cells, std::array<int, 3> n, std::array
 void SolidCoverage::refresh() {
   constexpr int kSolids = PackSolids::kSolids;
   // Each pack from its own cells alone: any schedule gives the same packs.
-#pragma omp parallel for schedule(static) if (stale_list_.size() > 4096)
+#pragma omp parallel for schedule(static) if (stale_list_.size() > 256)
   for (std::size_t k = 0; k < stale_list_.size(); ++k) {
     const auto p = static_cast<std::size_t>(stale_list_[k]);
     PackSolids pack;
@@ -215,6 +215,33 @@ void SolidCoverage::uncover(std::ptrdiff_t cell, std::int32_t solid) {
     free_.push_back(k);
   } else {
     weight_[c] = static_cast<float>(record.total());
+  }
+}
+
+void SolidCoverage::prefetch(std::span<const CellCover> cells, std::size_t k) const {
+  constexpr std::size_t kAhead = 16;  // cells; a sphere of radius 4 has ~400, ~10 per row
+  if (k + kAhead < cells.size()) {
+    const auto c = static_cast<std::size_t>(cells[k + kAhead].cell);
+    __builtin_prefetch(&owner_[c], 1), __builtin_prefetch(&weight_[c], 1),
+        __builtin_prefetch(&stale_[c / kPackWidth], 1);
+  }
+  if (k + kAhead / 2 < cells.size()) {
+    const std::int32_t o = owner_[static_cast<std::size_t>(cells[k + kAhead / 2].cell)];
+    if (o < 0 && static_cast<std::size_t>(-1 - o) < shared_.size()) __builtin_prefetch(&shared(o), 1);
+  }
+}
+
+void SolidCoverage::cover(std::span<const CellCover> cells, std::int32_t solid) {
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    prefetch(cells, k);
+    cover(cells[k].cell, solid, cells[k].weight);
+  }
+}
+
+void SolidCoverage::uncover(std::span<const CellCover> cells, std::int32_t solid) {
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    prefetch(cells, k);
+    uncover(cells[k].cell, solid);
   }
 }
 

@@ -151,6 +151,10 @@ class SolidCoverage {
   void cover(std::ptrdiff_t cell, std::int32_t solid, float weight);
   /// Removes solid s from the cell.
   void uncover(std::ptrdiff_t cell, std::int32_t solid);
+  /// cover() and uncover() over a solid's cells, which lie scattered over
+  /// the lattice: the next cells' lines are fetched while these are done.
+  void cover(std::span<const CellCover> cells, std::int32_t solid);
+  void uncover(std::span<const CellCover> cells, std::int32_t solid);
   /// Removes every solid from every cell.
   void clear();
   /// Enters the covers of solids 0 .. n-1 (covers_of(s): solid s's) into the
@@ -212,6 +216,9 @@ class SolidCoverage {
     if (!stale_[p]) stale_[p] = 1, stale.push_back(static_cast<std::int32_t>(p));
   }
   void touch(std::size_t cell) { touch(cell, stale_list_); }
+  /// Fetches what cover() and uncover() will read of cells[k + ahead] and,
+  /// once its owner is in cache, the record of a shared cells[k + ahead / 2].
+  void prefetch(std::span<const CellCover> cells, std::size_t k) const;
   /// Adds solid s to cell c (touched already); a cell it makes shared gets
   /// the record records[new_record()]. False if the cell is full.
   template <class NewRecord>

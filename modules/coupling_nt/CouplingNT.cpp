@@ -61,7 +61,7 @@ void CouplingNT::configure(const ConfigNode& own, Simulation& sim) {
   const int threads = thread_count();
   const bodies::Bodies& b = sim.bodies();
   mapping_.assign(b.size(), {});
-  remapped_.assign(b.size(), 0);
+  remapped_.assign(b.size(), Remap::none);
   reach_.assign(b.size(), 0.0);
   extent_.assign(b.size(), 0.0);
   for (std::size_t body = 0; body < b.size(); ++body)
@@ -139,22 +139,22 @@ std::array<Eigen::Vector3d, 3> CouplingNT::image_shifts(const Domain& domain, do
   return shift;
 }
 
-bool CouplingNT::needs_remap(const Simulation& sim, std::size_t body, double offset) const {
+CouplingNT::Remap CouplingNT::needs_remap(const Simulation& sim, std::size_t body, double offset) const {
   const bodies::Bodies& b = sim.bodies();
   const Mapping& m = mapping_[body];
   const double d = remap_distance_;
-  if ((b.position[body] - m.position).norm() > d) return true;
+  if ((b.position[body] - m.position).norm() > d) return Remap::whole;
   // Turning moves a sphere centre by at most the angle times its distance from the body's centre.
-  if (reach_[body] > 0.0 && b.orientation[body].angularDistance(m.orientation) * reach_[body] > d) return true;
+  if (reach_[body] > 0.0 && b.orientation[body].angularDistance(m.orientation) * reach_[body] > d) return Remap::whole;
   // A body within reach of the y faces has images whose x shift slides with the Lees-Edwards offset.
   if (std::abs(offset - m.offset) > d) {
     const double y = b.position[body].y(), margin = extent_[body] + d + 1.0;
-    if (y < margin || y > sim.domain().length().y() - margin) return true;
+    if (y < margin || y > sim.domain().length().y() - margin) return Remap::images;
   }
-  return false;
+  return Remap::none;
 }
 
-void CouplingNT::map_body(const Simulation& sim, std::size_t body, int me) {
+void CouplingNT::map_body(const Simulation& sim, std::size_t body, int me, bool images_only) {
   const bodies::Bodies& b = sim.bodies();
   const Domain& domain = sim.domain();
   const fluid::Lattice& lat = sim.lattice();
@@ -166,11 +166,13 @@ void CouplingNT::map_body(const Simulation& sim, std::size_t body, int me) {
   const int first = b.first_sphere[body], count = b.number_of_spheres[body];
   const std::span<const double> radii(b.radius.data() + first, static_cast<std::size_t>(count));
   std::vector<Eigen::Vector3d>& centres = scratch_[static_cast<std::size_t>(me)];
-  std::vector<Cover>& covers = m.covers;
+  std::vector<Cover>& covers = m.fresh;
   covers.clear();
-  // The body itself and, through a periodic or Lees-Edwards y face, its image above or below.
-  for (int image = -1; image <= 1; ++image) {
-    if (image != 0 && !periodic_y) continue;
+  m.fresh_own = 0;
+  // The body itself and, through a periodic or Lees-Edwards y face, its image below and above.
+  for (const int image : {0, -1, 1}) {
+    if (image == 0 && images_only) continue;
+    if (image != 0 && !periodic_y) break;
     const Eigen::Vector3d centre = m.position + shifts[static_cast<std::size_t>(image + 1)];
     centres.clear();
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
@@ -204,6 +206,7 @@ void CouplingNT::map_body(const Simulation& sim, std::size_t body, int me) {
           covers.push_back({static_cast<std::int32_t>(lat.index(wx, y, wz)), weight});
         }
     }
+    if (image == 0) m.fresh_own = covers.size();
   }
 }
 
@@ -227,45 +230,58 @@ void CouplingNT::remap(Simulation& sim, bool at_present_pose) {
   const bodies::Bodies& b = sim.bodies();
   const double offset = offset_at(sim.domain(), sim.clock().time());
   fluid::SolidCoverage& coverage = *sim.lattice().solid();
-  const bool all = std::all_of(remapped_.begin(), remapped_.end(), [](char r) { return r != 0; });
-  if (all) {
-    coverage.clear();
-  } else {
-    for (std::size_t body = 0; body < b.size(); ++body)
-      if (remapped_[body])
-        for (const Cover& c : mapping_[body].covers) coverage.uncover(c.cell, static_cast<std::int32_t>(body));
-  }
+  const bool all = std::all_of(remapped_.begin(), remapped_.end(), [](Remap r) { return r == Remap::whole; });
   // The covers each body gets depend only on the state: the schedule may balance freely.
 #pragma omp parallel for schedule(dynamic, 8)
   for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(b.size()); ++bi) {
     const auto body = static_cast<std::size_t>(bi);
-    if (!remapped_[body]) continue;
+    if (remapped_[body] == Remap::none) continue;
     if (at_present_pose) {
-      mapping_[body].position = b.position[body];
-      mapping_[body].orientation = b.orientation[body];
+      if (remapped_[body] == Remap::whole) {
+        mapping_[body].position = b.position[body];
+        mapping_[body].orientation = b.orientation[body];
+      }
       mapping_[body].offset = offset;
     }
-    map_body(sim, body, thread_id());
+    map_body(sim, body, thread_id(), remapped_[body] == Remap::images);
   }
-  if (all)
+  if (all) {
+    coverage.clear();
+    for (Mapping& m : mapping_) std::swap(m.covers, m.fresh), m.own = m.fresh_own;
     coverage.cover_all(b.size(), [&](std::size_t body) { return std::span<const Cover>(mapping_[body].covers); });
-  else
-    for (std::size_t body = 0; body < b.size(); ++body)
-      if (remapped_[body])
-        for (const Cover& c : mapping_[body].covers) coverage.cover(c.cell, static_cast<std::int32_t>(body), c.weight);
+    return;
+  }
+  // Body by body, its old cells left and its new ones entered while they are
+  // still in cache (mostly the same cells). A cell's solids and weights
+  // depend only on the final covers, not on the order.
+  for (std::size_t body = 0; body < b.size(); ++body) {
+    if (remapped_[body] == Remap::none) continue;
+    Mapping& m = mapping_[body];
+    const auto solid = static_cast<std::int32_t>(body);
+    const std::size_t kept = remapped_[body] == Remap::images ? m.own : 0;
+    coverage.uncover(std::span<const Cover>(m.covers).subspan(kept), solid);
+    coverage.cover(m.fresh, solid);
+    if (kept == 0) {
+      std::swap(m.covers, m.fresh), m.own = m.fresh_own;
+    } else {
+      m.covers.resize(kept);
+      m.covers.insert(m.covers.end(), m.fresh.begin(), m.fresh.end());
+    }
+  }
 }
 
 void CouplingNT::map_bodies(Simulation& sim, bool all) {
   const bodies::Bodies& b = sim.bodies();
   if (restored_) {  // from a checkpoint: first the covers at the poses it recorded
-    std::fill(remapped_.begin(), remapped_.end(), 1);
+    std::fill(remapped_.begin(), remapped_.end(), Remap::whole);
     remap(sim, false);
     restored_ = false;
   }
   const double offset = offset_at(sim.domain(), sim.clock().time());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(b.size()); ++bi)
-    remapped_[static_cast<std::size_t>(bi)] = all || needs_remap(sim, static_cast<std::size_t>(bi), offset);
+    remapped_[static_cast<std::size_t>(bi)] =
+        all ? Remap::whole : needs_remap(sim, static_cast<std::size_t>(bi), offset);
   remap(sim, true);
   fluid::SolidCoverage& coverage = *sim.lattice().solid();
   coverage.refresh();

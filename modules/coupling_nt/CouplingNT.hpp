@@ -12,8 +12,9 @@
 // cell. Each body keeps its covers (cell, weight) with the pose they were
 // mapped at. With remap_distance > 0 a body is mapped again only once it has
 // moved (or turned its spheres, or its Lees-Edwards image has slid) by more
-// than that; it then leaves its old cells and enters its new ones, and in
-// between nothing per cell changes. A cell's content depends only on the
+// than that; it then leaves its old cells and enters its new ones (only
+// those of its images, where only the offset slid), and in between nothing
+// per cell changes. A cell's content depends only on the
 // covers, never on their history: restarts stay bit for bit.
 // couple_forces: the collision deposited, per thread and body, the momentum
 // F handed to it and its first moment sum (x - X) (x) F (SolidExchange.hpp;
@@ -52,9 +53,13 @@ class CouplingNT final : public Module {
  private:
   /// One cell of a body's current mapping: lattice index and B_s > 0.
   using Cover = fluid::CellCover;
-  /// A body's covers and the pose and Lees-Edwards offset they were computed at.
+  /// A body's covers, its own cells first (covers[0, own)) and then those of
+  /// its images across the y faces, and the pose and Lees-Edwards offset they
+  /// were computed at (the offset moves only the images); `fresh` holds the
+  /// new covers of a remap until they replace the old, `fresh_own` its own.
   struct Mapping {
-    std::vector<Cover> covers;
+    std::vector<Cover> covers, fresh;
+    std::size_t own = 0, fresh_own = 0;
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
     double offset = 0.0;
@@ -68,9 +73,13 @@ class CouplingNT final : public Module {
   /// The bodies marked in remapped_ leave their cells, are mapped again (at
   /// their present pose, or at the one recorded in mapping_) and enter their new cells.
   void remap(Simulation& sim, bool at_present_pose);
-  /// Recomputes body b's covers at its pose in mapping_[b] (thread `me`'s scratch).
-  void map_body(const Simulation& sim, std::size_t b, int me);
-  bool needs_remap(const Simulation& sim, std::size_t b, double offset) const;
+  /// What a body needs mapped anew: nothing, only its images across the y
+  /// faces (the Lees-Edwards offset slid), or all of it (it moved or turned).
+  enum class Remap : char { none, images, whole };
+  /// Recomputes body b's covers (only its images' with `images_only`) at its
+  /// pose in mapping_[b] into mapping_[b].fresh (thread `me`'s scratch).
+  void map_body(const Simulation& sim, std::size_t b, int me, bool images_only);
+  Remap needs_remap(const Simulation& sim, std::size_t b, double offset) const;
   /// Each body's rigid motion for the next collision.
   void set_motions(Simulation& sim);
   void hand_out_forces(Simulation& sim);
@@ -82,9 +91,9 @@ class CouplingNT final : public Module {
   double remap_distance_ = 0.0;
   bool restored_ = false;  // poses loaded from a checkpoint, covers not yet rebuilt
   std::vector<Mapping> mapping_;
-  std::vector<char> remapped_;  // per body: mapped anew this step
-  std::vector<double> reach_;   // per body: largest distance of a sphere centre from the body's centre
-  std::vector<double> extent_;  // per body: largest distance of a sphere surface from the body's centre
+  std::vector<Remap> remapped_;  // per body: what is mapped anew this step
+  std::vector<double> reach_;    // per body: largest distance of a sphere centre from the body's centre
+  std::vector<double> extent_;   // per body: largest distance of a sphere surface from the body's centre
   std::vector<std::vector<Eigen::Vector3d>> scratch_;  // per thread: sphere centres of the body being mapped
   std::vector<std::vector<double>> fractions_;         // per thread: solid fractions of its bounding box
 };

@@ -80,6 +80,30 @@ TEST_CASE("the solid fractions of a body sum to its volume, across periodic and 
   }
 }
 
+TEST_CASE("a body across the sheared face keeps its volume while the offset slides its image", "[physics][coupling]") {
+  // With a remap distance, a body near the y faces has its images mapped
+  // anew (alone) each time the Lees-Edwards offset slides 0.05 dx past
+  // their last mapping, its own cells only once it moves that far: both
+  // parts must stay entered exactly once.
+  const std::string yaml =
+      "domain: {cells: [24, 24, 24], boundary: {y: lees_edwards}, shear_rate: 0.001}\n"
+      "run: {steps: 40}\nmodules:\n  fluid_lbm: {}\n  shape_clumps:\n    placement: list\n"
+      "    radius: 4\n    bodies:\n      - {position: [0.3, 22.1, 11.7]}\n      - {position: [12, 12, 12]}\n"
+      "  coupling_nt: {weighting: B1, remap_distance: 0.05}\n";
+  Run run = test::make_run_text(yaml);
+  const fluid::Lattice& lat = run.simulation().lattice();
+  const double volume = 2 * 4.0 / 3.0 * std::numbers::pi * 64;
+  for (int step = 0; step < 40; ++step) {  // the offset slides 0.024 dx a step, ~1 dx in all
+    run.step();
+    double sum = 0.0;
+    for (int z = 0; z < 24; ++z)
+      for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 24; ++x) sum += lat.solid()->weight()[lat.index(x, y, z)];
+    INFO("step " << step);
+    REQUIRE(sum == Approx(volume).epsilon(1e-3));
+  }
+}
+
 TEST_CASE("drag in a simple cubic array matches Zick and Homsy for every operator and weighting",
           "[physics][coupling]") {
   for (const auto& v : kVariants) {

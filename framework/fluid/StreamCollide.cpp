@@ -18,6 +18,12 @@ constexpr std::size_t kParallelCells = 4096;
 /// hardware prefetchers fall behind; 32 cells (4 lines) ahead measured best
 /// (+15-20% on 128^3, `oobleck bench fluid`).
 constexpr int kPrefetchCells = 32;
+/// The prefetches fill L2 (and the levels below it; GCC's locality 2, T1 on
+/// x86), not L1 alone: a non-temporal prefetch holds one of a core's few L1
+/// fill buffers (16 on Sapphire Rapids) until its line arrives, which capped
+/// one core at 28 MLUPS there; through L2's deeper queue the sweep ran at
+/// 50-54 (`oobleck bench fluid --size 96`, 47 -> 82 % of the roofline).
+constexpr int kPrefetchLocality = 2;
 
 /// Packs per chunk of a row in the sweep with solids (its buffers stay in L1).
 constexpr int kChunkPacks = 8;
@@ -101,9 +107,9 @@ __attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap
           for (int p = 0; p < packs; ++p, x += W) {
             const std::ptrdiff_t i = row + x;
             Pack f[Q];
-            static_for<0, Q>([&](auto q) { __builtin_prefetch(from[q] + i + kPrefetchCells, 0, 0); });
+            static_for<0, Q>([&](auto q) { __builtin_prefetch(from[q] + i + kPrefetchCells, 0, kPrefetchLocality); });
             // PackSolids take 112 bytes per pack, so they are fetched further ahead.
-            if constexpr (Solid != 0) __builtin_prefetch(coverage->packs() + (i + kPrefetchCells * 4) / W, 0, 0);
+            if constexpr (Solid != 0) __builtin_prefetch(coverage->packs() + (i + kPrefetchCells * 4) / W, 0, kPrefetchLocality);
             static_for<0, Q>([&](auto q) { f[q] = load<Pack>(from[q] + i); });
             if (Solid != 0 && covered[p])
               collide_trt<S, Forced, Solid>(f, r, fx, fy, fz, &cells[p]);

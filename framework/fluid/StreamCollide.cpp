@@ -20,8 +20,8 @@ constexpr std::size_t kParallelCells = 4096;
 constexpr int kPrefetchCells = 32;
 /// The prefetches fill L2 (and the levels below it; GCC's locality 2, T1 on
 /// x86), not L1 alone: a non-temporal prefetch holds one of a core's few L1
-/// fill buffers (16 on Sapphire Rapids) until its line arrives, which capped
-/// one core at 28 MLUPS there; through L2's deeper queue the sweep ran at
+/// fill buffers until its line arrives, which on an Intel Xeon VM (AVX-512,
+/// AMX) capped one core at 28 MLUPS; through L2's deeper queue it swept at
 /// 50-54 (`oobleck bench fluid --size 96`, 47 -> 82 % of the roofline).
 constexpr int kPrefetchLocality = 2;
 
@@ -30,9 +30,10 @@ constexpr int kChunkPacks = 8;
 
 /// The sweep over the interior cells. `flatten` inlines everything it calls
 /// (the unrolled lambdas of the collision and the lane sums included):
-/// GCC's limits otherwise depend on -march, and on a Sapphire Rapids target
-/// it called the lane sums out of line, spilling every pack around each
-/// call (-4 % on the coupled sweep, `tools/bench_ab`).
+/// GCC's limits otherwise depend on -march, and with -march=native on an
+/// Intel Xeon VM (which GCC 12 takes for rocketlake) it called the lane sums
+/// out of line, spilling every pack around each call (-4 % on the coupled
+/// sweep, `tools/bench_ab`).
 template <class S, bool Forced, bool Streaming, int Solid>
 __attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
   constexpr int Q = S::Q;
@@ -109,7 +110,8 @@ __attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap
             Pack f[Q];
             static_for<0, Q>([&](auto q) { __builtin_prefetch(from[q] + i + kPrefetchCells, 0, kPrefetchLocality); });
             // PackSolids take 112 bytes per pack, so they are fetched further ahead.
-            if constexpr (Solid != 0) __builtin_prefetch(coverage->packs() + (i + kPrefetchCells * 4) / W, 0, kPrefetchLocality);
+            if constexpr (Solid != 0)
+              __builtin_prefetch(coverage->packs() + (i + kPrefetchCells * 4) / W, 0, kPrefetchLocality);
             static_for<0, Q>([&](auto q) { f[q] = load<Pack>(from[q] + i); });
             if (Solid != 0 && covered[p])
               collide_trt<S, Forced, Solid>(f, r, fx, fy, fz, &cells[p]);

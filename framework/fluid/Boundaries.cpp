@@ -1,6 +1,9 @@
 #include "framework/fluid/Boundaries.hpp"
 
 #include <cmath>
+#include <stdexcept>
+
+#include "framework/fluid/Simd.hpp"
 
 namespace oobleck::fluid {
 namespace {
@@ -69,25 +72,72 @@ void HaloFill::periodic(Lattice& lat, int axis, const std::array<bool, 3>& fille
   }
 }
 
-void HaloFill::lees_edwards(Lattice& lat, double time, const std::array<bool, 3>& filled) const {
-  const auto& st = lat.stencil();
-  const int Q = st.q;
-  const auto [nx, ny, nz] = lat.cells();
-  const int h = lat.halo();
+namespace {
+
+/// The ghost rows y = `ghost` (x in [-h, n_x + h), z in [z0, z1)) of a
+/// Lees-Edwards face from the image rows y = `image`: ghost x = -h + m is
+/// the image at k0 + s + m (mod n_x), interpolated linearly, then shifted
+/// by f^eq(rho, u + du e_x) - f^eq(rho, u) in the directions entering the
+/// box (c_y = `inward`). One pass per cell, the lattice velocities as constants.
+template <class S>
+void fill_sheared_rows(Lattice& lat, int ghost, int image, int inward, int z0, int z1, int k0, double s, double du) {
+  constexpr int Q = S::Q;
+  const int nx = lat.cells()[0], h = lat.halo();
   const int width = nx + 2 * h;  // a ghost row spans x in [-h, nx + h), contiguous in memory
-  const int z0 = filled[2] ? -h : 0, z1 = nz + (filled[2] ? h : 0);
-  const double offset = domain_.lees_edwards_offset(time);
-  const double U = domain_.lees_edwards_velocity();
   const Eigen::Vector3d F = lat.model().body_force;
   double* f = lat.current();
   const std::size_t stride = lat.stride();
+#pragma omp parallel for schedule(static) if ((z1 - z0) * width * Q > 16 * kParallelCells)
+  for (int z = z0; z < z1; ++z) {
+    const std::ptrdiff_t row_ghost = lat.index(-h, ghost, z), row_image = lat.index(0, image, z);
+    int i0 = k0;
+    for (int m = 0; m < width; ++m) {
+      const int i1 = i0 + 1 == nx ? 0 : i0 + 1;
+      double g[Q];
+      double rho = 0.0, jx = 0.0, jy = 0.0, jz = 0.0;
+      static_for<0, Q>([&](auto q_) {
+        constexpr int q = decltype(q_)::value;
+        const double* from = f + static_cast<std::size_t>(q) * stride + row_image;
+        g[q] = (1.0 - s) * from[i0] + s * from[i1];
+        rho += g[q];
+        add_scaled<S::c[q][0]>(jx, g[q]);
+        add_scaled<S::c[q][1]>(jy, g[q]);
+        add_scaled<S::c[q][2]>(jz, g[q]);
+      });
+      // Post-collision momentum is rho u + F/2 under Guo forcing.
+      const double ux = (jx - 0.5 * F.x()) / rho, uy = (jy - 0.5 * F.y()) / rho, uz = (jz - 0.5 * F.z()) / rho;
+      static_for<0, Q>([&](auto q_) {
+        constexpr int q = decltype(q_)::value;
+        constexpr double cx = S::c[q][0], cy = S::c[q][1], cz = S::c[q][2];
+        double value = g[q];
+        if (S::c[q][1] == inward) {
+          const double cu = cx * ux + cy * uy + cz * uz;
+          const double cdu = cx * du;
+          // f^eq(rho, u + du e_x) - f^eq(rho, u) of the second-order equilibrium.
+          value += S::w[q] * rho * (3.0 * cdu + 4.5 * (2.0 * cu * cdu + cdu * cdu) - 1.5 * (2.0 * ux * du + du * du));
+        }
+        f[static_cast<std::size_t>(q) * stride + row_ghost + m] = value;
+      });
+      i0 = i1;
+    }
+  }
+}
+
+}  // namespace
+
+void HaloFill::lees_edwards(Lattice& lat, double time, const std::array<bool, 3>& filled) const {
+  const auto [nx, ny, nz] = lat.cells();
+  const int h = lat.halo();
+  const int z0 = filled[2] ? -h : 0, z1 = nz + (filled[2] ? h : 0);
+  const double offset = domain_.lees_edwards_offset(time);
+  const double U = domain_.lees_edwards_velocity();
 
   for (int side = 0; side < 2; ++side) {
     // Above (side 1): the image of row 0, displaced by +offset and moving at +U;
     // below (side 0): the image of row n_y - 1, displaced by -offset, moving at -U.
     const double shift = side == 1 ? -offset : offset;
     const double du = side == 1 ? U : -U;
-    const std::vector<int>& inward = inward_[1][static_cast<std::size_t>(side == 1 ? 1 : 0)];
+    const int inward = side == 1 ? -1 : 1;  // c_y of the directions entering the box
     // Ghost x = -h + m reads the image at x + shift = k0 + s + m (mod n_x).
     const double first = -h + shift;
     const double base = std::floor(first);
@@ -96,42 +146,15 @@ void HaloFill::lees_edwards(Lattice& lat, double time, const std::array<bool, 3>
     for (int layer = 1; layer <= h; ++layer) {
       const int ghost = side == 1 ? ny - 1 + layer : -layer;
       const int image = side == 1 ? layer - 1 : ny - layer;
-#pragma omp parallel for schedule(static) if ((z1 - z0) * width * Q > 16 * kParallelCells)
-      for (int z = z0; z < z1; ++z) {
-        const std::ptrdiff_t row_ghost = lat.index(-h, ghost, z), row_image = lat.index(0, image, z);
-        for (int q = 0; q < Q; ++q) {
-          const double* from = f + static_cast<std::size_t>(q) * stride + row_image;
-          double* to = f + static_cast<std::size_t>(q) * stride + row_ghost;
-          int i0 = k0;
-          for (int m = 0; m < width; ++m) {
-            const int i1 = i0 + 1 == nx ? 0 : i0 + 1;
-            to[m] = (1.0 - s) * from[i0] + s * from[i1];
-            i0 = i1;
-          }
-        }
-        for (int m = 0; m < width; ++m) {
-          const std::ptrdiff_t cell = row_ghost + m;
-          double rho = 0.0, jx = 0.0, jy = 0.0, jz = 0.0;
-          for (int q = 0; q < Q; ++q) {
-            const double g = f[static_cast<std::size_t>(q) * stride + cell];
-            const auto& c = st.c[static_cast<std::size_t>(q)];
-            rho += g;
-            jx += c[0] * g;
-            jy += c[1] * g;
-            jz += c[2] * g;
-          }
-          // Post-collision momentum is rho u + F/2 under Guo forcing.
-          const double ux = (jx - 0.5 * F.x()) / rho, uy = (jy - 0.5 * F.y()) / rho, uz = (jz - 0.5 * F.z()) / rho;
-          for (int q : inward) {
-            const auto& c = st.c[static_cast<std::size_t>(q)];
-            const double cu = c[0] * ux + c[1] * uy + c[2] * uz;
-            const double cdu = c[0] * du;
-            // f^eq(rho, u + du e_x) - f^eq(rho, u) of the second-order equilibrium.
-            f[static_cast<std::size_t>(q) * stride + cell] +=
-                st.w[static_cast<std::size_t>(q)] * rho *
-                (3.0 * cdu + 4.5 * (2.0 * cu * cdu + cdu * cdu) - 1.5 * (2.0 * ux * du + du * du));
-          }
-        }
+      switch (lat.stencil().q) {
+        case D3Q19::Q:
+          fill_sheared_rows<D3Q19>(lat, ghost, image, inward, z0, z1, k0, s, du);
+          break;
+        case D3Q27::Q:
+          fill_sheared_rows<D3Q27>(lat, ghost, image, inward, z0, z1, k0, s, du);
+          break;
+        default:
+          throw std::logic_error("HaloFill: no Lees-Edwards fill for stencil " + lat.stencil().name);
       }
     }
   }

@@ -25,8 +25,12 @@ constexpr int kPrefetchCells = 32;
 /// 50-54 (`oobleck bench fluid --size 96`, 47 -> 82 % of the roofline).
 constexpr int kPrefetchLocality = 2;
 
-/// Packs per chunk of a row in the sweep with solids (its buffers stay in L1).
-constexpr int kChunkPacks = 8;
+/// Packs per chunk of a row in the sweep with solids: the chunk's solid
+/// inputs, then its collisions, then its deposits. On the Intel Xeon VM one
+/// pack at a time, all in registers, sweeps 12 % faster than chunks of 2 or
+/// 8 (`tools/bench_ab --runs 6`, eighth session); the AMD VMs measured 4, 8,
+/// 12 and 16 alike in the seventh session, before the sweep was flattened.
+constexpr int kChunkPacks = 1;
 
 /// The sweep over the interior cells. `flatten` inlines everything it calls
 /// (the unrolled lambdas of the collision and the lane sums included):

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <vector>
 
 #include "framework/core/Threads.hpp"
 #include "framework/fluid/Simd.hpp"
@@ -74,29 +73,30 @@ Eigen::Matrix3d viscous_stress(const Eigen::Matrix3d& pi_neq, const Eigen::Vecto
 
 FluidTotals fluid_totals(const Lattice& lat) {
   const Eigen::Vector3d F = lat.model().body_force;
-  // Each thread sums its own (static) share of the cells; the parts are added
-  // in thread order, so the totals do not change between runs on as many threads.
-  std::vector<FluidTotals> parts(static_cast<std::size_t>(thread_count()));
-  int threads = 1;
+  FluidTotals total;
 #pragma omp parallel if (lat.interior_cells() >= kParallelCells)
   {
-    FluidTotals& mine = parts[static_cast<std::size_t>(thread_id())];
-#pragma omp single nowait
-    threads = team_size();
+    // Each thread sums its own (static) share of the cells; the parts are
+    // added in thread order (iteration t of the ordered loop is thread t's),
+    // so the totals do not change between runs on as many threads.
+    FluidTotals mine;
     dispatch(lat, [&](int, int, int, double rho, const Eigen::Vector3d& u, const Eigen::Matrix3d& pi, double omega) {
       mine.mass += rho;
       mine.momentum += rho * u;
       mine.kinetic_energy += 0.5 * rho * u.squaredNorm();
       mine.viscous_stress += viscous_stress(pi, u, F, omega);
     });
-  }
-  FluidTotals total;
-  for (int t = 0; t < threads; ++t) {
-    const FluidTotals& part = parts[static_cast<std::size_t>(t)];
-    total.mass += part.mass;
-    total.momentum += part.momentum;
-    total.kinetic_energy += part.kinetic_energy;
-    total.viscous_stress += part.viscous_stress;
+    const int threads = team_size();
+#pragma omp for ordered schedule(static, 1)
+    for (int t = 0; t < threads; ++t) {
+#pragma omp ordered
+      {
+        total.mass += mine.mass;
+        total.momentum += mine.momentum;
+        total.kinetic_energy += mine.kinetic_energy;
+        total.viscous_stress += mine.viscous_stress;
+      }
+    }
   }
   return total;
 }

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <string>
 
+#include "bench/Machine.hpp"
 #include "framework/core/Run.hpp"
 #include "framework/core/Simulation.hpp"
 
@@ -121,6 +122,7 @@ int bench_contacts(const ContactsBenchOptions& o) {
       "oobleck bench contacts: 96 x 64 x 96 box, a = 4 +- 0.2, phi = 0.56, Lees-Edwards shear %.0e /dt, Stokes drag;\n"
       "lubrication + repulsion (d_c = %.3f) + critical load + Luding friction; %d steps after %d of warm-up\n",
       kShearRate, kLayer, o.steps, 2 * o.steps);
+  std::printf("%s\n", machine_line().c_str());
   std::printf("%-10s %-10s %8s %10s %12s %12s %14s %12s %10s\n", "sigma/s0", "lubric.", "bodies", "pairs", "frictional",
               "substeps", "pairs/s", "ms/substep", "overlaps");
   for (double ratio : {1.0, 10.0, 100.0})

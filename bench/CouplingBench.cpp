@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/Machine.hpp"
 #include "bench/Median.hpp"
 #include "framework/bodies/NeighbourList.hpp"
 #include "framework/core/Run.hpp"
@@ -77,7 +78,7 @@ int bench_coupling(const CouplingBenchOptions& o) {
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Variant lagged{Run(Scenario::from_text(with_bodies(o.volume_fraction, kRemapDistance), "bench-lagged")), {}};
   const auto& b = coupled.run.simulation().bodies();
-  std::printf("%zu spheres packed in %.2f s (setup, once)\n", b.size(), setup);
+  std::printf("%s\n%zu spheres packed in %.2f s (setup, once)\n", machine_line().c_str(), b.size(), setup);
 
   // The three alternate round by round, so that all see the same state of a
   // shared machine; the table gives medians over rounds, and the added cost

@@ -7,6 +7,7 @@
 #include <omp.h>
 #endif
 
+#include "bench/Machine.hpp"
 #include "bench/Median.hpp"
 #include "bench/MemoryBandwidth.hpp"
 #include "framework/core/Domain.hpp"
@@ -81,6 +82,7 @@ int bench_fluid(const FluidBenchOptions& o) {
   const double bytes = 2.0 * q * sizeof(double);
   std::printf("oobleck bench fluid: %s %s, double precision, periodic box, fused pull stream-collide\n",
               o.stencil.c_str(), o.collision == "bgk" ? "BGK" : "TRT");
+  std::printf("%s\n", machine_line().c_str());
   std::printf("bytes per cell update: %.0f (one read and one write of %d populations)\n", bytes, q);
   std::printf("roofline = copy bandwidth (streaming stores, which the kernel uses where they are faster) / %.0f B\n",
               bytes);

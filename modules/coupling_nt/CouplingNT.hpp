@@ -70,8 +70,9 @@ class CouplingNT final : public Module {
   void check_box(const ConfigNode& own, const Simulation& sim) const;
   /// Maps bodies that moved past remap_distance (all when `all`) and enters their covers.
   void map_bodies(Simulation& sim, bool all);
-  /// The bodies marked in remapped_ leave their cells, are mapped again (at
-  /// their present pose, or at the one recorded in mapping_) and enter their new cells.
+  /// The bodies marked in remapped_ leave their cells (only their images'
+  /// with Remap::images), are mapped again (at their present pose, or at the
+  /// one recorded in mapping_) and enter their new cells.
   void remap(Simulation& sim, bool at_present_pose);
   /// What a body needs mapped anew: nothing, only its images across the y
   /// faces (the Lees-Edwards offset slid), or all of it (it moved or turned).

@@ -43,6 +43,24 @@ inline void store(double* p, const T& v) {
     std::memcpy(p, &v, sizeof v);
 }
 
+/// kPackWidth floats from p, widened to doubles in one instruction. Lane by
+/// lane, GCC tuned for 256-bit vectors converts them in halves and stores
+/// those, and a whole pack read back from that store waits for both to reach
+/// the cache (a failed store forward): 17 % of the coupled sweep's samples
+/// on the Intel Xeon VM, "coupling adds" 47.5 -> 38.5 % (`tools/bench_ab`).
+inline Pack widen(const float* p) {
+#if defined(__AVX512F__)
+  // The masked form: _mm512_cvtps_pd trips GCC 12's -Wmaybe-uninitialized.
+  const __m512d v = _mm512_maskz_cvtps_pd(0xff, _mm256_loadu_ps(p));
+  return reinterpret_cast<const Pack&>(v);
+#else
+  using Floats = float __attribute__((vector_size(kPackWidth * sizeof(float))));
+  Floats v;
+  std::memcpy(&v, p, sizeof v);
+  return __builtin_convertvector(v, Pack);
+#endif
+}
+
 /// The pack (0, 1, ..., kPackWidth - 1).
 inline Pack lane_numbers() {
   Pack p;

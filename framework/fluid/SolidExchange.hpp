@@ -87,7 +87,7 @@ class SolidExchange<Pack, Solid> {
     const int n = pack_->count;
     if (n == 0) return false;
     for (int k = 0; k < n; ++k) {
-      for (int l = 0; l < W; ++l) weight_[k][l] = pack_->weight[k][l];
+      weight_[k] = widen(pack_->weight[k]);
       rigid(coverage, k, x, y, z);
     }
     if (n == 1) {

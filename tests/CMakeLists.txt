@@ -13,7 +13,7 @@ add_executable(oobleck_tests
   unit/test_body_file.cpp
   unit/test_config.cpp
   unit/test_contact_store.cpp
-  unit/test_lane_sums.cpp
+  unit/test_simd.cpp
   unit/test_config_errors.cpp
   unit/test_output.cpp
   unit/test_packing.cpp

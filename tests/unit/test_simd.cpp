@@ -1,6 +1,7 @@
-// The transposing lane sums of Simd.hpp, which the sweep uses to hand each
-// solid the momentum of a pack of cells: every sum is its pack's lanes added
-// up, whatever the number of packs.
+// The pack helpers of Simd.hpp that the sweep's solid coupling uses: the
+// transposing lane sums, which hand each solid the momentum of a pack of
+// cells (every sum is its pack's lanes added up, whatever the number of
+// packs), and the widening of a pack's float weights to doubles.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 using oobleck::fluid::kPackWidth;
 using oobleck::fluid::lane_sums;
 using oobleck::fluid::Pack;
+using oobleck::fluid::widen;
 
 namespace {
 
@@ -47,4 +49,15 @@ TEST_CASE("lane sums add up each pack's lanes, for fewer, as many and more packs
   const auto sums = lane_sums(v);
   for (int k = 0; k <= kPackWidth; ++k)
     CHECK(sums[static_cast<std::size_t>(k)] == (k + 1) * 100.0 * kPackWidth + kPackWidth * (kPackWidth - 1) / 2);
+}
+
+TEST_CASE("widening a pack of floats gives each lane its own float, exactly", "[unit][lbm]") {
+  // Read from an offset that is no multiple of a vector's size, as from a PackSolids row.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<float> value(-2.0f, 2.0f);
+  float floats[kPackWidth + 1];
+  for (float& f : floats) f = value(random);
+  floats[1] = 0x1p-149f;  // the smallest subnormal: widened exactly too
+  const Pack wide = widen(floats + 1);
+  for (int l = 0; l < kPackWidth; ++l) CHECK(wide[l] == static_cast<double>(floats[l + 1]));
 }

@@ -37,6 +37,13 @@ std::string with_bodies(double phi, double remap_distance) {
 /// sweep's store choice (StoreChoice.hpp) times its first 8 sweeps.
 constexpr int kStepsPerRound = 5;
 constexpr int kWarmUpSteps = 10;
+/// Steps before the first round of the remapped run. Its bodies start at rest
+/// in the sheared fluid, all mapped at t = 0, so the remaps build up: the
+/// packs refreshed per step are 61 % of their steady number (about 4450, for
+/// 39 bodies and 20 images mapped anew per step) over the first 100 steps,
+/// 96 % by step 500, 99 % by step 700 (tenth session). Rounds from step 10
+/// read couple_prepare about half its steady value.
+constexpr int kRemapWarmUpSteps = 700;
 
 /// Seconds so far of each "phase: module", and their sum under "step".
 std::map<std::string, double> seconds_so_far(const Run& run) {
@@ -84,7 +91,7 @@ int bench_coupling(const CouplingBenchOptions& o) {
   // shared machine; the table gives medians over rounds, and the added cost
   // is the median of the rounds' ratios.
   for (Variant* v : {&fluid, &coupled, &lagged})
-    for (int s = 0; s < kWarmUpSteps; ++s) v->run.step();
+    for (int s = 0; s < (v == &lagged ? kRemapWarmUpSteps : kWarmUpSteps); ++s) v->run.step();
   std::vector<double> adds, adds_lagged;
   for (int r = 0; r < o.rounds; ++r) {
     const double base = fluid.round();

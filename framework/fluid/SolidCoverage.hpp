@@ -151,10 +151,14 @@ class SolidCoverage {
   void cover(std::ptrdiff_t cell, std::int32_t solid, float weight);
   /// Removes solid s from the cell.
   void uncover(std::ptrdiff_t cell, std::int32_t solid);
-  /// cover() and uncover() over a solid's cells, which lie scattered over
-  /// the lattice: the next cells' lines are fetched while these are done.
-  void cover(std::span<const CellCover> cells, std::int32_t solid);
-  void uncover(std::span<const CellCover> cells, std::int32_t solid);
+  /// A solid's cells, by solid.
+  using CoversOf = std::function<std::span<const CellCover>(std::int32_t)>;
+  /// For each of `solids` in turn, uncover() of the cells leaving(s), then
+  /// cover() of the cells entering(s), and the packs it changed brought up
+  /// to date. The cells are shared out among the threads in whole packs, each
+  /// cell seeing the same steps in the same order as one by one; the next
+  /// cells' lines are fetched while these are done.
+  void replace(std::span<const std::int32_t> solids, const CoversOf& leaving, const CoversOf& entering);
   /// Removes every solid from every cell.
   void clear();
   /// Enters the covers of solids 0 .. n-1 (covers_of(s): solid s's) into the
@@ -210,26 +214,49 @@ class SolidCoverage {
 
  private:
   std::size_t new_shared();
-  /// Marks the cell's pack for refresh(), listing it in `stale` the first time.
+  /// Marks the cell's pack for refresh(), listing it in `stale` the first
+  /// time, and fetches the pack's lines to be rewritten (they are out of
+  /// cache after a sweep; the stores of the refresh waited on them).
   void touch(std::size_t cell, std::vector<std::int32_t>& stale) {
     const std::size_t p = cell / kPackWidth;
-    if (!stale_[p]) stale_[p] = 1, stale.push_back(static_cast<std::int32_t>(p));
+    if (stale_[p]) return;
+    stale_[p] = 1, stale.push_back(static_cast<std::int32_t>(p));
+    const char* line = reinterpret_cast<const char*>(&packs_[p]);
+    __builtin_prefetch(line, 1), __builtin_prefetch(line + sizeof(PackSolids) - 1, 1);
   }
   void touch(std::size_t cell) { touch(cell, stale_list_); }
+  /// Pack p from its cells (PackSolids), no longer stale.
+  void refresh_pack(std::size_t p);
+  struct EntryShare;
   /// Fetches what cover() and uncover() will read of cells[k + ahead] and,
-  /// once its owner is in cache, the record of a shared cells[k + ahead / 2].
-  void prefetch(std::span<const CellCover> cells, std::size_t k) const;
+  /// once its owner is in cache, the record of a shared cells[k + ahead / 2],
+  /// where those are the thread's.
+  void prefetch(std::span<const CellCover> cells, std::size_t k, const EntryShare& mine) const;
+  /// Removes solid s from cell c (touched already), handing a record it no longer needs to free_record.
+  template <class FreeRecord>
+  void leave(std::size_t c, std::int32_t solid, FreeRecord free_record);
   /// Adds solid s to cell c (touched already); a cell it makes shared gets
   /// the record records[new_record()]. False if the cell is full.
   template <class NewRecord>
   bool enter(std::size_t c, std::int32_t solid, float weight, std::vector<SharedCell>& records, NewRecord new_record);
-  /// One thread's part of cover_all(): the shared records it made, their cells, the packs it touched.
-  struct EntryShare {
+  /// One thread's part of cover_all() (the shared records it made, their
+  /// cells) or of replace() (the records it may take, how many cells it
+  /// enters), and of both: its cells [first, last), whole packs, so that it
+  /// alone touches them, and the packs it touched.
+  struct alignas(128) EntryShare {  // a line pair of its own: the threads write theirs at once
     std::vector<SharedCell> records;
     std::vector<std::size_t> cells;
+    std::vector<std::size_t> free;
+    std::size_t entering = 0;
+    std::size_t first = 0, last = 0;
     std::vector<std::int32_t> stale;
     bool full = false;
+    bool holds(std::size_t c) const { return c >= first && c < last; }
   };
+  /// In a parallel region, on every thread: its share, emptied (its free records kept).
+  EntryShare& begin_share();
+  /// Refuses, if a thread found a cell covered by more solids than a record holds.
+  void refuse_if_full() const;
   SolidOperator op_;
   std::array<int, 3> n_;
   std::array<bool, 3> periodic_;

@@ -251,20 +251,30 @@ void CouplingNT::remap(Simulation& sim, bool at_present_pose) {
     coverage.cover_all(b.size(), [&](std::size_t body) { return std::span<const Cover>(mapping_[body].covers); });
     return;
   }
-  // Body by body, its old cells left and its new ones entered while they are
-  // still in cache (mostly the same cells). A cell's solids and weights
-  // depend only on the final covers, not on the order.
-  for (std::size_t body = 0; body < b.size(); ++body) {
-    if (remapped_[body] == Remap::none) continue;
-    Mapping& m = mapping_[body];
-    const auto solid = static_cast<std::int32_t>(body);
-    const std::size_t kept = remapped_[body] == Remap::images ? m.own : 0;
-    coverage.uncover(std::span<const Cover>(m.covers).subspan(kept), solid);
-    coverage.cover(m.fresh, solid);
-    if (kept == 0) {
+  // Body by body, its old cells left and its new ones entered (mostly the
+  // same cells), each thread in its own part of the lattice. A cell's solids
+  // and weights depend only on the final covers, not on the order.
+  remapped_list_.clear();
+  for (std::size_t body = 0; body < b.size(); ++body)
+    if (remapped_[body] != Remap::none) remapped_list_.push_back(static_cast<std::int32_t>(body));
+  auto kept = [&](std::int32_t body) {
+    return remapped_[static_cast<std::size_t>(body)] == Remap::images ? mapping_[static_cast<std::size_t>(body)].own
+                                                                      : std::size_t{0};
+  };
+  coverage.replace(
+      remapped_list_,
+      [&](std::int32_t body) {
+        return std::span<const Cover>(mapping_[static_cast<std::size_t>(body)].covers).subspan(kept(body));
+      },
+      [&](std::int32_t body) { return std::span<const Cover>(mapping_[static_cast<std::size_t>(body)].fresh); });
+#pragma omp parallel for schedule(dynamic, 8)
+  for (std::size_t k = 0; k < remapped_list_.size(); ++k) {
+    const std::int32_t body = remapped_list_[k];
+    Mapping& m = mapping_[static_cast<std::size_t>(body)];
+    if (const std::size_t own = kept(body); own == 0) {
       std::swap(m.covers, m.fresh), m.own = m.fresh_own;
     } else {
-      m.covers.resize(kept);
+      m.covers.resize(own);
       m.covers.insert(m.covers.end(), m.fresh.begin(), m.fresh.end());
     }
   }

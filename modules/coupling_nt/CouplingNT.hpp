@@ -92,9 +92,10 @@ class CouplingNT final : public Module {
   double remap_distance_ = 0.0;
   bool restored_ = false;  // poses loaded from a checkpoint, covers not yet rebuilt
   std::vector<Mapping> mapping_;
-  std::vector<Remap> remapped_;  // per body: what is mapped anew this step
-  std::vector<double> reach_;    // per body: largest distance of a sphere centre from the body's centre
-  std::vector<double> extent_;   // per body: largest distance of a sphere surface from the body's centre
+  std::vector<Remap> remapped_;              // per body: what is mapped anew this step
+  std::vector<std::int32_t> remapped_list_;  // the bodies mapped anew, in order
+  std::vector<double> reach_;                // per body: largest distance of a sphere centre from the body's centre
+  std::vector<double> extent_;               // per body: largest distance of a sphere surface from the body's centre
   std::vector<std::vector<Eigen::Vector3d>> scratch_;  // per thread: sphere centres of the body being mapped
   std::vector<std::vector<double>> fractions_;         // per thread: solid fractions of its bounding box
 };

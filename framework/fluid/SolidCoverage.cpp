@@ -250,7 +250,6 @@ void SolidCoverage::prefetch(std::span<const CellCover> cells, std::size_t k, co
 }
 
 void SolidCoverage::replace(std::span<const std::int32_t> solids, const CoversOf& leaving, const CoversOf& entering) {
-  if (solids.empty()) return;  // a step with no body to map anew starts no team
 #pragma omp parallel
   {
     EntryShare& mine = begin_share();

@@ -257,6 +257,7 @@ void CouplingNT::remap(Simulation& sim, bool at_present_pose) {
   remapped_list_.clear();
   for (std::size_t body = 0; body < b.size(); ++body)
     if (remapped_[body] != Remap::none) remapped_list_.push_back(static_cast<std::int32_t>(body));
+  if (remapped_list_.empty()) return;  // a step with no body to map anew starts no team
   auto kept = [&](std::int32_t body) {
     return remapped_[static_cast<std::size_t>(body)] == Remap::images ? mapping_[static_cast<std::size_t>(body)].own
                                                                       : std::size_t{0};

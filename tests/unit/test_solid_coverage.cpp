@@ -69,7 +69,7 @@ void enter_all(SolidCoverage& coverage, const std::vector<std::vector<CellCover>
   });
 }
 
-/// Checks every cell's content and every pack's solids against the reference.
+/// Checks every cell's content and every pack's solids and weights against the reference.
 void check_same(const SolidCoverage& coverage, const SolidCoverage& reference) {
   for (std::size_t cell = 0; cell < kStride; ++cell) CHECK(content(coverage, cell) == content(reference, cell));
   for (std::size_t p = 0; p < kStride / kPackWidth; ++p) {

@@ -29,7 +29,8 @@ constexpr double kRemapDistance = 0.05;
 std::string with_bodies(double phi, double remap_distance) {
   return std::string(kFluid) +
          "  shape_clumps:\n    radius: 4\n    radius_std: 0.2\n    packing: {volume_fraction: " + std::to_string(phi) +
-         ", gap: 0.04, seed: 1}\n  coupling_nt: {remap_distance: " + std::to_string(remap_distance) + "}\n";
+         ", gap: 0.04, seed: 1, motion: affine}\n  coupling_nt: {remap_distance: " + std::to_string(remap_distance) +
+         "}\n";
 }
 
 /// Steps of each run per round (enough that a round holds the few steps in
@@ -37,13 +38,14 @@ std::string with_bodies(double phi, double remap_distance) {
 /// sweep's store choice (StoreChoice.hpp) times its first 8 sweeps.
 constexpr int kStepsPerRound = 5;
 constexpr int kWarmUpSteps = 10;
-/// Steps before the first round of the remapped run. Its bodies start at rest
-/// in the sheared fluid, all mapped at t = 0, so the remaps build up: the
-/// packs refreshed per step are 61 % of their steady number (about 4450, for
-/// 39 bodies and 20 images mapped anew per step) over the first 100 steps,
-/// 96 % by step 500, 99 % by step 700 (tenth session). Rounds from step 10
-/// read couple_prepare about half its steady value.
-constexpr int kRemapWarmUpSteps = 700;
+/// Steps before the first round of the remapped run. All its bodies are
+/// mapped at t = 0 and moving with the shear, so the remaps per step build up
+/// to their steady rate (39 bodies and 20 images, 59 per step) as the bodies
+/// pass remap_distance: 51 per step over the first 100 steps, 58-60 from
+/// then on (eleventh session). Started at rest, they took 700 steps to come
+/// within 1 %, and rounds from step 10 read couple_prepare about half its
+/// steady value (tenth session).
+constexpr int kRemapWarmUpSteps = 200;
 
 /// Seconds so far of each "phase: module", and their sum under "step".
 std::map<std::string, double> seconds_so_far(const Run& run) {

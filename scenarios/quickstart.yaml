@@ -27,7 +27,7 @@ modules:
   shape_clumps:
     radius: 4 um
     radius_std: 0.2 um
-    packing: {volume_fraction: 0.40, gap: 0.05 um, seed: 1}
+    packing: {volume_fraction: 0.40, gap: 0.05 um, seed: 1, motion: affine}
   coupling_nt: {}
   lubrication: {}
   repulsion: {c0: 1.0e-16 J, thickness_relative: 0.001}

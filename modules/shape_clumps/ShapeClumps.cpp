@@ -36,6 +36,11 @@ const Schema& ShapeClumps::schema() {
     packing->real("volume_fraction", dim::none, "solid volume fraction of the box").mandatory().above(0).below(0.74);
     packing->real("gap", dim::length, "smallest surface distance between bodies (to a wall: half of it)").fallback("0");
     packing->integer("seed", "random seed: the same seed gives the same packing").fallback("1").at_least(0);
+    packing
+        ->choice("motion", {"rest", "affine"},
+                 "motion at t = 0: at rest, or that of the imposed shear, u_x = shear_rate (y - L_y / 2) and spin "
+                 "-shear_rate / 2 about z (for a fluid that starts in shear flow)")
+        .fallback("rest");
     auto entry = std::make_shared<Schema>("One body.");
     entry->vector3("position", dim::length, "centre of mass").mandatory();
     entry->real("radius", dim::length, "equivalent-volume radius (default: the module's radius)").above(0);
@@ -97,6 +102,18 @@ class ShapeMaker {
   std::string kind_;
   std::vector<bodies::Shape> templates_;
 };
+
+/// Every body moving with the imposed shear flow u_x = shear_rate (y - L_y / 2)
+/// at its centre and spinning with half its vorticity, omega_z = -shear_rate / 2
+/// (the motion of a torque-free sphere in simple shear).
+void start_affine(bodies::Bodies& store, const Domain& domain, const ConfigNode& packing) {
+  if (!domain.sheared())
+    packing.fail("motion", "= affine needs a sheared domain (domain.shear_rate); without shear choose rest.");
+  for (std::size_t i = 0; i < store.size(); ++i) {
+    store.velocity[i] = {domain.shear_velocity(store.position[i].y()), 0.0, 0.0};
+    store.set_angular_velocity(static_cast<int>(i), {0.0, 0.0, -0.5 * domain.shear_rate()});
+  }
+}
 
 Eigen::Quaterniond rotation(const Eigen::Vector3d& v) {
   const double angle = v.norm();
@@ -161,6 +178,7 @@ void ShapeClumps::configure(const ConfigNode& own, Simulation& sim) {
     const double k = std::cbrt(target / volume);  // exact fraction: scale every radius alike
     for (std::size_t i = 0; i < radii.size(); ++i) store.add(make_shape(k * radii[i], i), density, {});
     const bodies::PackingResult packed = bodies::pack(store, domain, p.real("gap"), rng);
+    if (p.text("motion") == "affine") start_affine(store, domain, p);
     what << store.size() << " bodies packed to phi = " << p.real("volume_fraction") << " (radii scaled by " << k
          << ", smallest gap " << packed.smallest_gap << ", " << packed.iterations << " FIRE steps)";
   }

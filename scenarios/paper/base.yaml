@@ -48,7 +48,7 @@ modules:
   shape_clumps:
     radius: 4 um
     radius_std: 0.2 um
-    packing: {volume_fraction: 0.56, gap: 0.02 um, seed: 1}
+    packing: {volume_fraction: 0.56, gap: 0.02 um, seed: 1, motion: affine}
   coupling_nt: {remap_distance: 0.05 um}  # map a body anew once it has moved 0.05 dx (CouplingNT.hpp)
   lubrication: {}
   repulsion: {c0: 1.0e-16 J, thickness_relative: 0.001}

@@ -35,7 +35,7 @@ modules:
     radius: 4 um
     radius_std: 0.2 um
     clump: {spheres: 5, size_spread: 0.25, compactness: 0.6}
-    packing: {volume_fraction: 0.50, gap: 0.02 um, seed: 1}
+    packing: {volume_fraction: 0.50, gap: 0.02 um, seed: 1, motion: affine}
   coupling_nt: {remap_distance: 0.05 um}  # map a body anew once it has moved 0.05 dx (CouplingNT.hpp)
   lubrication: {}
   repulsion: {c0: 1.0e-16 J, thickness_relative: 0.001}

@@ -18,6 +18,6 @@ modules:
   fluid_lbm: {initial: {flow: shear}}
   shape_clumps:
     radius: 4
-    packing: {volume_fraction: 0.05, gap: 2, seed: 3}
+    packing: {volume_fraction: 0.05, gap: 2, seed: 3, motion: affine}
   coupling_nt: {weighting: B1}  # B2 (the default) gives eta_r 1.114, -2.1 %: its spheres are smaller
   observers: {every: 100}

@@ -121,3 +121,35 @@ TEST_CASE("a rod-like clump tumbles with the Jeffery period of its aspect ratio"
   CHECK(2.0 * half_period == Approx(expected).epsilon(0.10));
   CHECK(std::abs((b.orientation[0] * Eigen::Vector3d::UnitX()).z()) < 0.05);  // it stayed in the shear plane
 }
+
+TEST_CASE("bodies packed to start with the shear stay with it from the first step", "[physics][coupling]") {
+  // A torque- and force-free sphere in simple shear moves with the flow at its
+  // centre and turns at omega_z = -shear_rate / 2 (Jeffery 1922), so bodies
+  // started so (packing.motion: affine) in a fluid started in shear flow are
+  // near their steady motion at once; started at rest they are dragged up
+  // to it, in ~20 steps here (the Stokes time 2 a^2 / 9 nu; spin in a^2 / 15 nu).
+  // At phi = 0.05 the neighbours' disturbances are a few percent (measured:
+  // 1.7 % in velocity, 2.2 % in spin after 20 steps; from rest 76 % and 18 %).
+  auto departure = [](const std::string& motion) {
+    Run run =
+        test::make_run("validation/dilute_suspension_shear.yaml", {"modules.shape_clumps.packing.motion=" + motion});
+    const auto& b = run.simulation().bodies();
+    const Domain& d = run.simulation().domain();
+    const double rate = d.shear_rate(), a = 4.0;
+    for (int s = 0; s < 20; ++s) run.step();
+    double peculiar = 0.0, spin = 0.0;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      peculiar += (b.velocity[i] - Eigen::Vector3d(d.shear_velocity(b.position[i].y()), 0.0, 0.0)).norm() / (rate * a);
+      spin += (b.angular_velocity[i] - Eigen::Vector3d(0.0, 0.0, -0.5 * rate)).norm() / (0.5 * rate);
+    }
+    return std::pair{peculiar / b.size(), spin / b.size()};
+  };
+  const auto [affine_velocity, affine_spin] = departure("affine");
+  const auto [rest_velocity, rest_spin] = departure("rest");
+  INFO("after 20 steps, mean |v - u_shear| / (shear_rate a): affine " << affine_velocity << ", at rest "
+                                                                      << rest_velocity);
+  INFO("mean |omega + shear_rate / 2| / (shear_rate / 2): affine " << affine_spin << ", at rest " << rest_spin);
+  CHECK(affine_velocity < 0.05);
+  CHECK(affine_spin < 0.05);
+  CHECK(rest_velocity > 10 * affine_velocity);
+}

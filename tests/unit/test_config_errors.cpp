@@ -75,6 +75,10 @@ TEST_CASE("bad input exits 2 with a message naming the key, value and what is al
        "domain: {cells: [12, 12, 12]}\nrun: {steps: 2}\nmodules:\n  fluid_lbm: {}\n  shape_clumps:\n"
        "    placement: list\n    radius: 6\n    bodies: [{position: [6, 6, 6]}]\n  coupling_nt: {}\n",
        {"coupling_nt", "reaches 6 cells", "periodic box of 12 cells must exceed", "= 13 cells"}},
+      {"bodies started with a shear the domain does not impose",
+       "domain: {cells: [16, 16, 16]}\nrun: {steps: 2}\nmodules:\n  shape_clumps:\n    radius: 2\n"
+       "    packing: {volume_fraction: 0.1, motion: affine}\n",
+       {"bad.yaml:6", "modules.shape_clumps.packing.motion = affine", "needs a sheared domain", "choose rest"}},
       {"a module twice",
        "domain: {cells: [4, 4, 4]}\nrun: {steps: 2}\nmodules:\n  fluid_lbm: {}\n  fluid_lbm: {}\n",
        {"bad.yaml:5", "'fluid_lbm' is listed twice"}},

@@ -45,6 +45,14 @@ namespace {
 constexpr Phase kPhases[] = {Phase::neighbours, Phase::pair_forces};
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+/// Velocity of sphere si's surface relative to sj's image, the bodies moving at `velocities`.
+Eigen::Vector3d relative_velocity(const bodies::Bodies& b, std::size_t si, std::size_t sj,
+                                  const Eigen::Vector3d& image_velocity, const Eigen::Vector3d* velocities) {
+  const auto bi = static_cast<std::size_t>(b.body[si]), bj = static_cast<std::size_t>(b.body[sj]);
+  return velocities[bi] + b.angular_velocity[bi].cross(b.sphere_position[si] - b.position[bi]) - velocities[bj] -
+         b.angular_velocity[bj].cross(b.sphere_position[sj] - b.position[bj]) - image_velocity;
+}
+
 }  // namespace
 
 std::span<const Phase> PairPipeline::phases() const { return kPhases; }
@@ -92,31 +100,63 @@ void PairPipeline::run(Phase phase, Simulation& sim) {
   const double t = sim.clock().substep_time();
   if (phase == Phase::neighbours) {
     if (list_->update(sim.bodies(), sim.domain(), t)) sim.contact_store().rebuild(list_->pairs(), sim.bodies());
-    // The pairs' states at the start of the sub-step serve the plan and the forces.
-    const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
-    states_.resize(list_->pairs().size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t first = 0; first < n; first += static_cast<std::ptrdiff_t>(kBatch))
-      fill_states(sim, static_cast<std::size_t>(first),
-                  std::span<PairState>(states_.data() + first,
-                                       static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - first))),
-                  t);
-    if (adaptive_) plan_substep(sim);
+    fill_and_plan(sim, t);
     return;
   }
-  evaluate(sim, t);
+  evaluate(sim);
   if (sim.clock().end_of_substep_time() >= sim.clock().end_of_step_time() - 1e-12) count_substeps(sim);
 }
 
-void PairPipeline::fill_states(const Simulation& sim, std::size_t first, std::span<PairState> states, double t,
-                               const Eigen::Vector3d* velocities) const {
+void PairPipeline::fill_and_plan(Simulation& sim, double t) {
+  const bodies::Bodies& b = sim.bodies();
+  const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
+  states_.resize(list_->pairs().size());
+  image_velocity_.resize(list_->pairs().size());
+  predicted_.resize(b.size());
+  const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
+  double shortest = kInfinity;
+#pragma omp parallel
+  {
+    // Accelerations by the loads held over the step (fluid, external): a
+    // pair starting at rest under them must not close its gap in one go.
+    if (adaptive_) {
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+        const auto k = static_cast<std::size_t>(body);
+        predicted_[k] = b.prescribed[k] ? Eigen::Vector3d::Zero()
+                                        : Eigen::Vector3d((b.force_fluid[k] + b.force_external[k]) / b.mass[k]);
+      }
+    }
+    // Each batch's states, then what its pairs want of the sub-step while they are in cache.
+#pragma omp for schedule(static) reduction(min : shortest)
+    for (std::ptrdiff_t first = 0; first < n; first += static_cast<std::ptrdiff_t>(kBatch)) {
+      const auto f = static_cast<std::size_t>(first);
+      const std::span<PairState> states(states_.data() + f, std::min(kBatch, states_.size() - f));
+      fill_states(sim, f, states, t);
+      if (adaptive_) shortest = std::min(shortest, shortest_wanted(b, f, states));
+    }
+  }
+  if (!adaptive_) return;
+  // Split what is left of the fluid step evenly into sub-steps no longer
+  // than the shortest wanted, and none shorter than 1 / max_substeps.
+  Clock& clock = sim.clock();
+  const double remaining = 1.0 - clock.substep_start;
+  double dt = shortest < remaining ? remaining / std::ceil(remaining / shortest) : remaining;
+  if (dt < 1.0 / max_substeps_) {
+    dt = 1.0 / max_substeps_;
+    capped_ = true;
+  }
+  clock.substep_dt = std::min(clock.substep_dt, dt);
+}
+
+void PairPipeline::fill_states(const Simulation& sim, std::size_t first, std::span<PairState> states, double t) {
   const bodies::Bodies& b = sim.bodies();
   const auto& pairs = list_->pairs();
   for (std::size_t k = 0; k < states.size(); ++k) {
     const auto [i, j] = pairs[first + k];
     const auto si = static_cast<std::size_t>(i), sj = static_cast<std::size_t>(j);
-    const int bi = b.body[si], bj = b.body[sj];
-    Eigen::Vector3d image_velocity;
+    const auto bi = static_cast<std::size_t>(b.body[si]), bj = static_cast<std::size_t>(b.body[sj]);
+    Eigen::Vector3d& image_velocity = image_velocity_[first + k];
     const Eigen::Vector3d r = sim.domain().separation(b.sphere_position[si], b.sphere_position[sj], t, &image_velocity);
     const double distance = r.norm();
     PairState& p = states[k];
@@ -124,61 +164,34 @@ void PairPipeline::fill_states(const Simulation& sim, std::size_t first, std::sp
     p.radius_i = b.radius[si];
     p.radius_j = b.radius[sj];
     p.gap = distance - p.radius_i - p.radius_j;
-    const auto ui = static_cast<std::size_t>(bi), uj = static_cast<std::size_t>(bj);
-    const Eigen::Vector3d& vi = velocities ? velocities[ui] : b.velocity[ui];
-    const Eigen::Vector3d& vj = velocities ? velocities[uj] : b.velocity[uj];
-    p.velocity = vi + b.angular_velocity[ui].cross(b.sphere_position[si] - b.position[ui]) - vj -
-                 b.angular_velocity[uj].cross(b.sphere_position[sj] - b.position[uj]) - image_velocity;
-    p.omega_i = b.angular_velocity[static_cast<std::size_t>(bi)];
-    p.omega_j = b.angular_velocity[static_cast<std::size_t>(bj)];
-    const double mi = b.prescribed[static_cast<std::size_t>(bi)] ? kInfinity : b.mass[static_cast<std::size_t>(bi)];
-    const double mj = b.prescribed[static_cast<std::size_t>(bj)] ? kInfinity : b.mass[static_cast<std::size_t>(bj)];
+    p.velocity = relative_velocity(b, si, sj, image_velocity, b.velocity.data());
+    p.omega_i = b.angular_velocity[bi];
+    p.omega_j = b.angular_velocity[bj];
+    const double mi = b.prescribed[bi] ? kInfinity : b.mass[bi];
+    const double mj = b.prescribed[bj] ? kInfinity : b.mass[bj];
     p.reduced_mass = std::isinf(mi) ? mj : std::isinf(mj) ? mi : mi * mj / (mi + mj);
   }
 }
 
-void PairPipeline::plan_substep(Simulation& sim) {
-  Clock& clock = sim.clock();
-  {
-    // Accelerations by the loads held over the step (fluid, external): a
-    // pair starting at rest under them must not close its gap in one go.
-    const bodies::Bodies& b = sim.bodies();
-    predicted_.resize(b.size());
-    for (std::size_t k = 0; k < b.size(); ++k)
-      predicted_[k] = b.prescribed[k] ? Eigen::Vector3d::Zero()
-                                      : Eigen::Vector3d((b.force_fluid[k] + b.force_external[k]) / b.mass[k]);
-    const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
-    double shortest = kInfinity;
-#pragma omp parallel for schedule(static) reduction(min : shortest)
-    for (std::ptrdiff_t first = 0; first < n; first += static_cast<std::ptrdiff_t>(kBatch)) {
-      const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - first));
-      const std::span<const PairState> states(states_.data() + first, count);
-      for (std::size_t k = 0; k < count; ++k) {
-        const PairState& p = states[k];
-        const auto [i, j] = list_->pairs()[static_cast<std::size_t>(first) + k];
-        // closing by v dt + a dt^2 / 2 <= gap_fraction h
-        const double v = p.approach_speed(), budget = gap_fraction_ * p.gap;
-        const double a = std::max(0.0, (predicted_[static_cast<std::size_t>(b.body[static_cast<std::size_t>(i)])] -
-                                        predicted_[static_cast<std::size_t>(b.body[static_cast<std::size_t>(j)])])
-                                           .dot(p.normal));
-        if (p.gap > 0.0 && (v > 0.0 || a > 0.0)) {
-          const double dt = a > 0.0 ? (std::sqrt(v * v + 2.0 * a * budget) - v) / a : budget / v;
-          shortest = std::min(shortest, dt);
-        }
-        if (p.gap < range_)
-          for (const PairLaw* law : laws_) shortest = std::min(shortest, stiffness_fraction_ * law->stable_interval(p));
-      }
+double PairPipeline::shortest_wanted(const bodies::Bodies& b, std::size_t first,
+                                     std::span<const PairState> states) const {
+  double shortest = kInfinity;
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const PairState& p = states[k];
+    const auto [i, j] = list_->pairs()[first + k];
+    // closing by v dt + a dt^2 / 2 <= gap_fraction h
+    const double v = p.approach_speed(), budget = gap_fraction_ * p.gap;
+    const double a = std::max(0.0, (predicted_[static_cast<std::size_t>(b.body[static_cast<std::size_t>(i)])] -
+                                    predicted_[static_cast<std::size_t>(b.body[static_cast<std::size_t>(j)])])
+                                       .dot(p.normal));
+    if (p.gap > 0.0 && (v > 0.0 || a > 0.0)) {
+      const double dt = a > 0.0 ? (std::sqrt(v * v + 2.0 * a * budget) - v) / a : budget / v;
+      shortest = std::min(shortest, dt);
     }
-    // Split what is left of the fluid step evenly into sub-steps no longer
-    // than the shortest wanted, and none shorter than 1 / max_substeps.
-    const double remaining = 1.0 - clock.substep_start;
-    double dt = shortest < remaining ? remaining / std::ceil(remaining / shortest) : remaining;
-    if (dt < 1.0 / max_substeps_) {
-      dt = 1.0 / max_substeps_;
-      capped_ = true;
-    }
-    clock.substep_dt = std::min(clock.substep_dt, dt);
+    if (p.gap < range_)
+      for (const PairLaw* law : laws_) shortest = std::min(shortest, stiffness_fraction_ * law->stable_interval(p));
   }
+  return shortest;
 }
 
 void PairPipeline::count_substeps(Simulation& sim) {
@@ -191,7 +204,7 @@ void PairPipeline::count_substeps(Simulation& sim) {
   capped_ = false;
 }
 
-void PairPipeline::evaluate(Simulation& sim, double t) {
+void PairPipeline::evaluate(Simulation& sim) {
   const PairSlots& slots = sim.pair_slots();
   ContactStore& store = sim.contact_store();
   bodies::Bodies& b = sim.bodies();
@@ -265,10 +278,10 @@ void PairPipeline::evaluate(Simulation& sim, double t) {
   }
 
   gather(sim, store.load);
-  if (slots.lubrication && slots.lubrication->implicit()) evaluate_implicit_lubrication(sim, t);
+  if (slots.lubrication && slots.lubrication->implicit()) evaluate_implicit_lubrication(sim);
 }
 
-void PairPipeline::evaluate_implicit_lubrication(Simulation& sim, double t) {
+void PairPipeline::evaluate_implicit_lubrication(Simulation& sim) {
   ContactStore& store = sim.contact_store();
   const bodies::Bodies& b = sim.bodies();
   const double dt = sim.clock().substep_length();
@@ -287,8 +300,14 @@ void PairPipeline::evaluate_implicit_lubrication(Simulation& sim, double t) {
     Batch& batch = batches_[static_cast<std::size_t>(thread_id())];
     const auto f = static_cast<std::size_t>(first);
     const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - first));
+    // The states of the sub-step's start with the predicted velocities.
     const std::span<PairState> states(batch.state.data(), count);
-    fill_states(sim, f, states, t, predicted_.data());
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto [i, j] = list_->pairs()[f + k];
+      states[k] = states_[f + k];
+      states[k].velocity = relative_velocity(b, static_cast<std::size_t>(i), static_cast<std::size_t>(j),
+                                             image_velocity_[f + k], predicted_.data());
+    }
     const std::span<PairLoad> loads(lubrication_loads_.data() + f, count);
     sim.pair_slots().lubrication->evaluate(states, dt, loads);
     for (std::size_t k = 0; k < count; ++k) {

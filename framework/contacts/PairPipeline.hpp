@@ -45,17 +45,19 @@ class PairPipeline final : public Module {
   std::string describe(Phase phase) const override;
   void archive(StateArchive& archive) override { list_->archive(archive); }
 
-  /// Fills states[k] for pairs [first, first + states.size()) of the list at
-  /// lattice time t, with the bodies' velocities or, if given, `velocities`.
-  void fill_states(const Simulation& sim, std::size_t first, std::span<PairState> states, double t,
-                   const Eigen::Vector3d* velocities = nullptr) const;
-
  private:
-  void plan_substep(Simulation& sim);
+  /// The pairs' states at the start of the sub-step (states_), which serve
+  /// the plan and the forces, and with `adaptive` the sub-step's length.
+  void fill_and_plan(Simulation& sim, double t);
+  /// Fills states[k] for pairs [first, first + states.size()) of the list at
+  /// lattice time t, and their image velocities.
+  void fill_states(const Simulation& sim, std::size_t first, std::span<PairState> states, double t);
+  /// The shortest sub-step the pairs [first, first + states.size()) want.
+  double shortest_wanted(const bodies::Bodies& b, std::size_t first, std::span<const PairState> states) const;
   void count_substeps(Simulation& sim);
-  void evaluate(Simulation& sim, double t);
+  void evaluate(Simulation& sim);
   /// Second pass for an implicit lubrication law (PairLaw.hpp).
-  void evaluate_implicit_lubrication(Simulation& sim, double t);
+  void evaluate_implicit_lubrication(Simulation& sim);
   /// Adds each pair's load to its bodies' force and torque.
   void gather(Simulation& sim, std::span<const PairLoad> loads) const;
 
@@ -70,8 +72,9 @@ class PairPipeline final : public Module {
 
   std::unique_ptr<bodies::NeighbourList> list_;
   std::vector<Batch> batches_;
-  std::vector<PairState> states_;            // per pair, at the start of the sub-step
-  std::vector<PairLoad> lubrication_loads_;  // per pair, implicit pass
+  std::vector<PairState> states_;                // per pair, at the start of the sub-step
+  std::vector<Eigen::Vector3d> image_velocity_;  // per pair: velocity of j's image (Lees-Edwards) over j's
+  std::vector<PairLoad> lubrication_loads_;      // per pair, implicit pass
   std::vector<Eigen::Vector3d> predicted_;  // per body: held accelerations (plan), predicted velocities (implicit pass)
   std::vector<const PairLaw*> laws_;        // the filled slots with a range (for planning)
   double range_ = 0.0;

@@ -50,19 +50,37 @@ struct JeffreyOnishi {
     return linear_subtraction ? std::log(hc / h) - 1.0 + h / hc : std::log(hc / h);
   }
 
+  /// [ln] of each term at gap h (0 at or beyond its cutoff); one logarithm
+  /// where the cutoffs are the same, as by default.
+  struct Logarithms {
+    double squeeze = 0.0, shear = 0.0, rotation = 0.0;
+  };
+  Logarithms logarithms(double h) const {
+    Logarithms L;
+    if (h < squeeze_cutoff) L.squeeze = logarithm(h, squeeze_cutoff);
+    if (h < shear_cutoff) L.shear = shear_cutoff == squeeze_cutoff ? L.squeeze : logarithm(h, shear_cutoff);
+    if (h < rotation_cutoff)
+      L.rotation = rotation_cutoff == shear_cutoff     ? L.shear
+                   : rotation_cutoff == squeeze_cutoff ? L.squeeze
+                                                       : logarithm(h, rotation_cutoff);
+    return L;
+  }
+
   /// Squeeze and shear resistances R = -dF/d(velocity) of the pair now (0 beyond the cutoffs).
   std::pair<double, double> resistance(const contacts::PairState& p) const {
     const double h = std::max(p.gap, smallest_gap);
+    return resistance(p, h, logarithms(h));
+  }
+  std::pair<double, double> resistance(const contacts::PairState& p, double h, const Logarithms& L) const {
     const double ai = p.radius_i, aj = p.radius_j, l = aj / ai, l1 = 1.0 + l;
     const double k = 6.0 * std::numbers::pi * viscosity;
     double squeeze = 0.0, shear = 0.0;
     if (h < squeeze_cutoff) {
       const double a_eff = ai * aj / (ai + aj);
       const double g2 = l * (1.0 + 7.0 * l + l * l) / (5.0 * l1 * l1 * l1);
-      squeeze = k * (a_eff * a_eff * inverse(h, squeeze_cutoff) + ai * g2 * logarithm(h, squeeze_cutoff));
+      squeeze = k * (a_eff * a_eff * inverse(h, squeeze_cutoff) + ai * g2 * L.squeeze);
     }
-    if (h < shear_cutoff)
-      shear = k * logarithm(h, shear_cutoff) * ai * (4.0 / 15.0) * l * (2.0 + l + 2.0 * l * l) / (l1 * l1 * l1);
+    if (h < shear_cutoff) shear = k * L.shear * ai * (4.0 / 15.0) * l * (2.0 + l + 2.0 * l * l) / (l1 * l1 * l1);
     return {squeeze, shear};
   }
 
@@ -75,13 +93,14 @@ struct JeffreyOnishi {
     const double k = 6.0 * std::numbers::pi * viscosity;
     const Eigen::Vector3d& n = p.normal;
     const Eigen::Vector3d& D = p.velocity;
-    const auto [squeeze, shear] = resistance(p);
+    const Logarithms logs = logarithms(h);
+    const auto [squeeze, shear] = resistance(p, h, logs);
     auto damped = [&](double R) {
       return dt > 0.0 && std::isfinite(p.reduced_mass) ? 1.0 / (1.0 + R * dt / p.reduced_mass) : 1.0;
     };
     if (squeeze > 0.0) load.force -= squeeze * damped(squeeze) * n.dot(D) * n;
     if (shear > 0.0) {
-      const double s = damped(shear), L = k * logarithm(h, shear_cutoff) * s;
+      const double s = damped(shear), L = k * logs.shear * s;
       const double Bi = (2.0 / 3.0) * ai * ai * g2B(l), Bj = (2.0 / 3.0) * aj * aj * g2B(1.0 / l);
       load.force -= shear * s * (D - n.dot(D) * n) + L * n.cross(Bi * p.omega_i + Bj * p.omega_j);
       const Eigen::Vector3d nD = n.cross(D);
@@ -89,7 +108,7 @@ struct JeffreyOnishi {
       load.torque_j += L * Bj * nD;
     }
     if (h < rotation_cutoff) {
-      const double L = k * logarithm(h, rotation_cutoff);
+      const double L = k * logs.rotation;
       const double Cii = (8.0 / 15.0) * ai * ai * ai * aj / (ai + aj);
       const double Cjj = (8.0 / 15.0) * aj * aj * aj * ai / (ai + aj);
       const double Cij = (2.0 / 15.0) * ai * ai * aj * aj / (ai + aj);

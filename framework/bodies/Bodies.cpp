@@ -67,7 +67,7 @@ int Bodies::add(const Shape& shape, double density, const BodyState& s) {
 
 void Bodies::update_sphere_positions() {
   const auto n = static_cast<std::ptrdiff_t>(sphere_count());
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > 512)
   for (std::ptrdiff_t s = 0; s < n; ++s) {
     const auto b = static_cast<std::size_t>(body[static_cast<std::size_t>(s)]);
     sphere_position[static_cast<std::size_t>(s)] = position[b] + orientation[b] * offset[static_cast<std::size_t>(s)];

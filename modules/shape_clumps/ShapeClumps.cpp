@@ -1,5 +1,6 @@
 #include "modules/shape_clumps/ShapeClumps.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -211,14 +212,21 @@ void ShapeClumps::run(Phase phase, Simulation& sim) {
     return;
   }
   const double t = clock.end_of_substep_time();
-  for (std::size_t i = 0; i < b.size(); ++i) {
+  const auto n = static_cast<std::ptrdiff_t>(b.size());
+  std::ptrdiff_t unstable = n;  // the first body with a non-finite position or velocity
+#pragma omp parallel for schedule(static) reduction(min : unstable) if (n > 512)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
     if (!b.position[i].allFinite() || !b.velocity[i].allFinite())
-      throw RunError("step " + std::to_string(clock.step) + ", sub-step " + std::to_string(clock.substep) + ": body " +
-                     std::to_string(b.id[i]) +
-                     " has a non-finite position or velocity; the coupling or a pair law went unstable "
-                     "(try a smaller shear rate, another coupling_nt.operator, or more sub-steps).");
-    sim.domain().wrap(b.position[i], b.velocity[i], t);
+      unstable = std::min(unstable, k);
+    else
+      sim.domain().wrap(b.position[i], b.velocity[i], t);
   }
+  if (unstable < n)
+    throw RunError("step " + std::to_string(clock.step) + ", sub-step " + std::to_string(clock.substep) + ": body " +
+                   std::to_string(b.id[static_cast<std::size_t>(unstable)]) +
+                   " has a non-finite position or velocity; the coupling or a pair law went unstable "
+                   "(try a smaller shear rate, another coupling_nt.operator, or more sub-steps).");
   b.update_sphere_positions();
 }
 

@@ -158,26 +158,47 @@ TEST_CASE("an output that cannot be written leaves no partial file", "[io]") {
   for (const auto& e : std::filesystem::directory_iterator(dir)) CHECK(e.path().filename() == "poiseuille.h5");
 }
 
+namespace {
+
+/// `oobleck run` of scenario `name` (its YAML) on two threads exits 1 with
+/// each of `fragments` in its message, and leaves no output file.
+void check_fails_saying(const std::string& name, const std::string& yaml, const std::vector<std::string>& fragments) {
+  const auto bad = test::write_file("cli_run/" + name + ".yaml", yaml);
+  const auto dir = test::scratch_dir() / ("cli_run_" + name);
+  std::filesystem::remove_all(dir);
+  const auto r = test::run_oobleck("run " + bad.string() + " --out " + dir.string() + " --threads 2");
+  INFO(r.output);
+  CHECK(r.status == 1);
+  for (const auto& fragment : fragments) CHECK_THAT(r.output, Catch::Contains(fragment));
+  CHECK_FALSE(std::filesystem::exists(dir / (name + ".h5")));
+}
+
+}  // namespace
+
 TEST_CASE("oobleck run writes its results; an unstable run exits 1 saying where", "[io][cli]") {
   const auto dir = test::scratch_dir() / "cli_run";
   std::filesystem::remove_all(dir);
-  auto r = test::run_oobleck("run " + test::scenario("validation/poiseuille.yaml").string() +
-                             " --set run.steps=50 --out " + dir.string() + " --threads 2");
+  const auto r = test::run_oobleck("run " + test::scenario("validation/poiseuille.yaml").string() +
+                                   " --set run.steps=50 --out " + dir.string() + " --threads 2");
   INFO(r.output);
   CHECK(r.status == 0);
   CHECK(std::filesystem::exists(dir / "poiseuille.h5"));
   CHECK(std::filesystem::exists(dir / "summary.json"));
   CHECK(std::filesystem::exists(dir / "poiseuille.xdmf"));
 
-  const auto bad = test::write_file("cli_run/unstable.yaml",
-                                    "units: {tau: 0.5001}\ndomain: {cells: [8, 8, 1]}\nrun: {steps: 5000}\n"
-                                    "modules:\n  fluid_lbm:\n    initial: {flow: taylor_green, amplitude: 0.9}\n"
-                                    "  observers: {every: 10}\n");
-  const auto failed_dir = test::scratch_dir() / "cli_run_failed";
-  std::filesystem::remove_all(failed_dir);
-  r = test::run_oobleck("run " + bad.string() + " --out " + failed_dir.string());
-  INFO(r.output);
-  CHECK(r.status == 1);
-  CHECK_THAT(r.output, Catch::Contains("failed at step") && Catch::Contains("no longer finite"));
-  CHECK_FALSE(std::filesystem::exists(failed_dir / "unstable.h5"));
+  check_fails_saying("unstable",
+                     "units: {tau: 0.5001}\ndomain: {cells: [8, 8, 1]}\nrun: {steps: 5000}\n"
+                     "modules:\n  fluid_lbm:\n    initial: {flow: taylor_green, amplitude: 0.9}\n"
+                     "  observers: {every: 10}\n",
+                     {"failed at step", "no longer finite"});
+}
+
+TEST_CASE("bodies gone unstable stop the run, naming the first of them", "[io][cli]") {
+  // 661 bodies, enough for the check to run on all threads; every one is
+  // kicked to an infinite velocity in the first sub-step.
+  check_fails_saying("unstable_bodies",
+                     "domain: {cells: [24, 24, 24]}\nrun: {steps: 3}\nmodules:\n  shape_clumps:\n"
+                     "    radius: 1\n    density: 1.0e-300\n    body_force: [1.0e10, 0, 0]\n"
+                     "    packing: {volume_fraction: 0.2, seed: 1}\n",
+                     {"step 0, sub-step 0: body 0 has a non-finite position or velocity"});
 }

@@ -71,6 +71,7 @@ struct JeffreyOnishi {
     const double h = std::max(p.gap, smallest_gap);
     return resistance(p, h, logarithms(h));
   }
+  /// The same at gap h = max(gap, h_min), given the terms' logarithms there.
   std::pair<double, double> resistance(const contacts::PairState& p, double h, const Logarithms& L) const {
     const double ai = p.radius_i, aj = p.radius_j, l = aj / ai, l1 = 1.0 + l;
     const double k = 6.0 * std::numbers::pi * viscosity;

@@ -9,6 +9,7 @@ add_library(oobleck_framework SHARED
   bodies/Shape.cpp
   contacts/ContactStore.cpp
   contacts/Coordination.cpp
+  contacts/ImplicitNetwork.cpp
   contacts/PairPipeline.cpp
   core/ConfigNode.cpp
   core/Dimension.cpp

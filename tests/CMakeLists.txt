@@ -26,6 +26,7 @@ add_executable(oobleck_tests
   physics/test_clumps.cpp
   physics/test_coupling.cpp
   physics/test_contacts.cpp
+  physics/test_implicit_contacts.cpp
   physics/test_couette.cpp
   physics/test_forcing.cpp
   physics/test_free_bodies.cpp

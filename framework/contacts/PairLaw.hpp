@@ -71,6 +71,21 @@ struct PairHistory {
   bool engaged = false;
 };
 
+/// How a law's load on a pair answers, over one sub-step, a change dw of the
+/// pair's contact velocity and dw_i, dw_j of the bodies' angular velocities:
+///   dF_i = -(normal n n^T + tangential P) dw                 (at the contact point)
+///   dT_i = -P (rotation_ii dw_i + rotation_ij dw_j),  dT_j = -P (rotation_ij dw_i + rotation_jj dw_j)
+/// with P = I - n n^T; normal, tangential >= 0 [force time/length] and the
+/// rotation block positive semi-definite [force length time]. The pair
+/// pipeline's implicit integration solves for the bodies' velocities with it
+/// (ImplicitNetwork.hpp); a response at least as large as the law's own, in
+/// every direction, keeps that step stable.
+struct PairResponse {
+  double normal = 0.0;
+  double tangential = 0.0;
+  double rotation_ii = 0.0, rotation_ij = 0.0, rotation_jj = 0.0;
+};
+
 /// What every slot's law answers besides its forces.
 class PairLaw {
  public:
@@ -82,14 +97,24 @@ class PairLaw {
     (void)pair;
     return std::numeric_limits<double>::infinity();
   }
+  /// True where the law gives its linear response (the `response` of its
+  /// slot): the implicit integration then takes the law into its solve, and
+  /// its stable interval no longer bounds the sub-step.
+  virtual bool linearized() const { return false; }
   /// One line for the printed pipeline.
   virtual std::string describe() const = 0;
 };
 
 class LubricationLaw : public PairLaw {
  public:
-  /// Loads over a sub-step of length dt (an implicit law uses dt).
+  /// Loads over a sub-step of length dt (an implicit law uses dt); dt = 0:
+  /// the plain resistance on the pairs' velocities.
   virtual void evaluate(std::span<const PairState> pairs, double dt, std::span<PairLoad> loads) const = 0;
+  /// The resistances -dF/dw now, normal (squeeze) and tangential (shear).
+  virtual PairResponse response(const PairState& pair) const {
+    (void)pair;
+    return {};
+  }
   /// An implicit law is evaluated after the other slots, on the velocities
   /// the bodies would reach over the sub-step under all other loads, so that
   /// R / (1 + R dt / m) applied to them is backward Euler for the pair.
@@ -102,6 +127,11 @@ class NormalLaw : public PairLaw {
   /// (>= 0). A pair at or below zero gap must still get a finite force.
   virtual void evaluate(std::span<const PairState> pairs, std::span<double> normal_force,
                         std::span<PairLoad> loads) const = 0;
+  /// The contact's spring constant -d|F_n|/dh at the pair's gap (>= 0).
+  virtual double stiffness(const PairState& pair) const {
+    (void)pair;
+    return 0.0;
+  }
 };
 
 class FrictionGate {
@@ -123,6 +153,14 @@ class TangentialLaw : public PairLaw {
   virtual void evaluate(std::span<const PairState> pairs, std::span<const std::uint8_t> frictional,
                         std::span<const double> friction_normal_force, std::span<PairHistory> history, double dt,
                         std::span<PairLoad> loads) const = 0;
+  /// The tangential coefficient of the load over a sub-step dt from the
+  /// pair's history (a sticking spring: k_t dt + gamma_t; a sliding contact,
+  /// whose force is bounded by mu F_n: 0). The history is not advanced.
+  virtual double response(const PairState& pair, double friction_normal_force, const PairHistory& history,
+                          double dt) const {
+    (void)pair, (void)friction_normal_force, (void)history, (void)dt;
+    return 0.0;
+  }
   double range() const override { return 0.0; }
 };
 

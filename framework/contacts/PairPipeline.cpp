@@ -33,6 +33,20 @@ const Schema& PairPipeline::schema() {
         .fallback("0.2")
         .above(0)
         .at_most(2);
+    s.choice("integration", {"explicit", "implicit"},
+             "explicit: each law on the sub-step's starting state, the sub-steps short enough for the stiffest "
+             "law; implicit: one linearly implicit Euler step over the contact network for the laws that give "
+             "their linear response (lubrication, repulsion, Luding friction), the sub-steps set by the gaps alone")
+        .fallback("explicit");
+    s.real("tolerance", dim::none,
+           "implicit: relative residual at which the conjugate-gradient solve of the network stops")
+        .fallback("1e-8")
+        .above(0)
+        .below(1);
+    s.integer("max_iterations", "implicit: most conjugate-gradient iterations per sub-step; a solve that needs "
+                                "more fails the run")
+        .fallback("500")
+        .at_least(1);
     s.choice("overlap", {"fail", "count"},
              "at a gap <= 0: fail the run naming the pair and step, or count the event and go on")
         .fallback("fail");
@@ -45,12 +59,14 @@ namespace {
 constexpr Phase kPhases[] = {Phase::neighbours, Phase::pair_forces};
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-/// Velocity of sphere si's surface relative to sj's image, the bodies moving at `velocities`.
+/// Velocity of sphere si's centre relative to sj's image, the bodies moving
+/// at `velocities` and turning at `angular_velocities`.
 Eigen::Vector3d relative_velocity(const bodies::Bodies& b, std::size_t si, std::size_t sj,
-                                  const Eigen::Vector3d& image_velocity, const Eigen::Vector3d* velocities) {
+                                  const Eigen::Vector3d& image_velocity, const Eigen::Vector3d* velocities,
+                                  const Eigen::Vector3d* angular_velocities) {
   const auto bi = static_cast<std::size_t>(b.body[si]), bj = static_cast<std::size_t>(b.body[sj]);
-  return velocities[bi] + b.angular_velocity[bi].cross(b.sphere_position[si] - b.position[bi]) - velocities[bj] -
-         b.angular_velocity[bj].cross(b.sphere_position[sj] - b.position[bj]) - image_velocity;
+  return velocities[bi] + angular_velocities[bi].cross(b.sphere_position[si] - b.position[bi]) - velocities[bj] -
+         angular_velocities[bj].cross(b.sphere_position[sj] - b.position[bj]) - image_velocity;
 }
 
 }  // namespace
@@ -87,6 +103,9 @@ void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
   gap_fraction_ = own.real("gap_fraction");
   stiffness_fraction_ = own.real("stiffness_fraction");
   fail_on_overlap_ = own.text("overlap") == "fail";
+  implicit_ = own.text("integration") == "implicit";
+  tolerance_ = own.real("tolerance");
+  max_iterations_ = static_cast<int>(own.integer("max_iterations"));
   const double skin = own.has("skin") ? own.real("skin") : 0.5;
   list_ = std::make_unique<bodies::NeighbourList>(range_, skin);
   batches_.resize(static_cast<std::size_t>(thread_count()));
@@ -123,8 +142,13 @@ void PairPipeline::fill_and_plan(Simulation& sim, double t) {
 #pragma omp for schedule(static)
       for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
         const auto k = static_cast<std::size_t>(body);
-        predicted_[k] = b.prescribed[k] ? Eigen::Vector3d::Zero()
-                                        : Eigen::Vector3d((b.force_fluid[k] + b.force_external[k]) / b.mass[k]);
+        // with implicit contacts, also the contact loads of the last sub-step
+        const bool contact = implicit_ && k < force_.size();
+        predicted_[k] = b.prescribed[k]
+                            ? Eigen::Vector3d::Zero()
+                            : Eigen::Vector3d((b.force_fluid[k] + b.force_external[k] +
+                                               (contact ? force_[k] : Eigen::Vector3d::Zero())) /
+                                              b.mass[k]);
       }
     }
     // Each batch's states, then what its pairs want of the sub-step while they are in cache.
@@ -164,7 +188,7 @@ void PairPipeline::fill_states(const Simulation& sim, std::size_t first, std::sp
     p.radius_i = b.radius[si];
     p.radius_j = b.radius[sj];
     p.gap = distance - p.radius_i - p.radius_j;
-    p.velocity = relative_velocity(b, si, sj, image_velocity, b.velocity.data());
+    p.velocity = relative_velocity(b, si, sj, image_velocity, b.velocity.data(), b.angular_velocity.data());
     p.omega_i = b.angular_velocity[bi];
     p.omega_j = b.angular_velocity[bj];
     const double mi = b.prescribed[bi] ? kInfinity : b.mass[bi];
@@ -189,7 +213,9 @@ double PairPipeline::shortest_wanted(const bodies::Bodies& b, std::size_t first,
       shortest = std::min(shortest, dt);
     }
     if (p.gap < range_)
-      for (const PairLaw* law : laws_) shortest = std::min(shortest, stiffness_fraction_ * law->stable_interval(p));
+      for (const PairLaw* law : laws_)
+        if (!(implicit_ && law->linearized()))
+          shortest = std::min(shortest, stiffness_fraction_ * law->stable_interval(p));
   }
   return shortest;
 }
@@ -204,12 +230,84 @@ void PairPipeline::count_substeps(Simulation& sim) {
   capped_ = false;
 }
 
+void PairPipeline::load_batch(const PairSlots& slots, std::span<const PairState> states, double lubrication_dt,
+                              std::span<PairHistory> history, double dt, Batch& batch, std::size_t count) const {
+  const auto zero = [count](std::array<PairLoad, kBatch>& loads) {
+    std::fill(loads.begin(), loads.begin() + static_cast<std::ptrdiff_t>(count), PairLoad{});
+    return std::span<PairLoad>(loads.data(), count);
+  };
+  const auto lubrication = zero(batch.lubrication), normal = zero(batch.normal), friction = zero(batch.friction);
+  const std::span<double> normal_force(batch.normal_force.data(), count);
+  const std::span<double> friction_force(batch.friction_normal_force.data(), count);
+  const std::span<std::uint8_t> is_frictional(batch.frictional.data(), count);
+  std::fill(normal_force.begin(), normal_force.end(), 0.0);
+  std::fill(is_frictional.begin(), is_frictional.end(), std::uint8_t{0});
+  if (slots.lubrication && lubrication_dt >= 0.0) slots.lubrication->evaluate(states, lubrication_dt, lubrication);
+  if (slots.normal) slots.normal->evaluate(states, normal_force, normal);
+  if (slots.gate) {
+    slots.gate->evaluate(normal_force, is_frictional, friction_force);
+    for (std::size_t k = 0; k < count; ++k)
+      if (!is_frictional[k]) history[k] = PairHistory{};
+    if (slots.tangential) slots.tangential->evaluate(states, is_frictional, friction_force, history, dt, friction);
+  }
+}
+
+void PairPipeline::store_batch(Simulation& sim, std::size_t first, std::span<const PairState> states,
+                               const Batch& batch, long& overlaps, std::ptrdiff_t& first_overlap) const {
+  ContactStore& store = sim.contact_store();
+  const bodies::Bodies& b = sim.bodies();
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const std::size_t p = first + k;
+    const PairState& s = states[k];
+    PairLoad& total = store.load[p];
+    total.force = batch.lubrication[k].force + batch.normal[k].force + batch.friction[k].force;
+    total.torque_i = batch.lubrication[k].torque_i + batch.normal[k].torque_i + batch.friction[k].torque_i;
+    total.torque_j = batch.lubrication[k].torque_j + batch.normal[k].torque_j + batch.friction[k].torque_j;
+    store.force_lubrication[p] = batch.lubrication[k].force;
+    store.force_normal[p] = batch.normal[k].force;
+    store.force_friction[p] = batch.friction[k].force;
+    store.gap[p] = s.gap;
+    store.frictional[p] = batch.frictional[k];
+    const auto [i, j] = list_->pairs()[p];
+    const auto si = static_cast<std::size_t>(i), sj = static_cast<std::size_t>(j);
+    // centre of j's body image minus centre of i's body
+    const Eigen::Vector3d centre_distance = s.normal * (s.gap + s.radius_i + s.radius_j);
+    store.branch[p] = centre_distance - (b.sphere_position[sj] - b.position[static_cast<std::size_t>(b.body[sj])]) +
+                      (b.sphere_position[si] - b.position[static_cast<std::size_t>(b.body[si])]);
+    if (s.gap <= 0.0) ++overlaps, first_overlap = std::min(first_overlap, static_cast<std::ptrdiff_t>(p));
+  }
+}
+
+void PairPipeline::report_overlaps(Simulation& sim, long overlaps, std::ptrdiff_t first_overlap) const {
+  ContactStore& store = sim.contact_store();
+  const bodies::Bodies& b = sim.bodies();
+  store.stats.overlaps += overlaps;
+  if (overlaps == 0) return;
+  const auto p = static_cast<std::size_t>(first_overlap);
+  store.stats.last_overlap = {sim.clock().step, list_->pairs()[p].first, list_->pairs()[p].second, store.gap[p]};
+  if (!fail_on_overlap_) return;
+  const auto [i, j] = list_->pairs()[p];
+  std::ostringstream m;
+  m << "step " << sim.clock().step << ", sub-step " << sim.clock().substep + 1 << " (lattice time "
+    << sim.clock().substep_time() << "): spheres " << i << " (body id "
+    << b.id[static_cast<std::size_t>(b.body[static_cast<std::size_t>(i)])] << ") and " << j << " (body id "
+    << b.id[static_cast<std::size_t>(b.body[static_cast<std::size_t>(j)])] << ") overlap (gap " << store.gap[p]
+    << " dx; " << overlaps
+    << " overlapping pairs). The sub-steps do not resolve the contact forces: keep contacts.adaptive on, lower "
+       "contacts.gap_fraction or raise contacts.max_substeps (or set contacts.overlap: count to go on).";
+  throw RunError(m.str());
+}
+
 void PairPipeline::evaluate(Simulation& sim) {
+  if (implicit_) {
+    evaluate_network(sim);
+    return;
+  }
   const PairSlots& slots = sim.pair_slots();
   ContactStore& store = sim.contact_store();
-  bodies::Bodies& b = sim.bodies();
   const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
   const double dt = sim.clock().substep_length();
+  const double lubrication_dt = slots.lubrication && slots.lubrication->implicit() ? -1.0 : 0.0;
   long overlaps = 0;
   std::ptrdiff_t first_overlap = n;
 
@@ -219,66 +317,250 @@ void PairPipeline::evaluate(Simulation& sim) {
     const auto f = static_cast<std::size_t>(first);
     const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - first));
     const std::span<const PairState> states(states_.data() + f, count);
-    const auto zero = [count](std::array<PairLoad, kBatch>& loads) {
-      std::fill(loads.begin(), loads.begin() + static_cast<std::ptrdiff_t>(count), PairLoad{});
-      return std::span<PairLoad>(loads.data(), count);
-    };
-    const auto lubrication = zero(batch.lubrication), normal = zero(batch.normal), friction = zero(batch.friction);
-    const std::span<double> normal_force(batch.normal_force.data(), count);
-    const std::span<double> friction_force(batch.friction_normal_force.data(), count);
-    const std::span<std::uint8_t> is_frictional(batch.frictional.data(), count);
-    std::fill(normal_force.begin(), normal_force.end(), 0.0);
-    std::fill(is_frictional.begin(), is_frictional.end(), std::uint8_t{0});
-    if (slots.lubrication && !slots.lubrication->implicit()) slots.lubrication->evaluate(states, dt, lubrication);
-    if (slots.normal) slots.normal->evaluate(states, normal_force, normal);
-    const std::span<PairHistory> history(store.history.data() + f, count);
-    if (slots.gate) {
-      slots.gate->evaluate(normal_force, is_frictional, friction_force);
-      for (std::size_t k = 0; k < count; ++k)
-        if (!is_frictional[k]) history[k] = PairHistory{};
-      if (slots.tangential) slots.tangential->evaluate(states, is_frictional, friction_force, history, dt, friction);
+    load_batch(slots, states, lubrication_dt, std::span<PairHistory>(store.history.data() + f, count), dt, batch,
+               count);
+    store_batch(sim, f, states, batch, overlaps, first_overlap);
+  }
+  report_overlaps(sim, overlaps, first_overlap);
+  gather(sim, store.load);
+  if (slots.lubrication && slots.lubrication->implicit()) evaluate_implicit_lubrication(sim);
+}
+
+void PairPipeline::evaluate_network(Simulation& sim) {
+  ContactStore& store = sim.contact_store();
+  bodies::Bodies& b = sim.bodies();
+  const std::size_t pairs = list_->pairs().size();
+  network_.resize(pairs, b.size());
+  for (auto* v : {&normal_force_, &normal_stiffness_, &friction_force_}) v->resize(pairs);
+  normal_loads_.resize(pairs);
+  for (auto* v : {&force_, &torque_, &rhs_linear_, &rhs_angular_, &predicted_, &predicted_angular_})
+    v->resize(b.size());
+  Clock& clock = sim.clock();
+  long overlaps = 0;
+  std::ptrdiff_t first_overlap = 0;
+  // A step that closes a gap by more than gap_fraction of it, at the solved
+  // velocities or at those the bodies reach under the loads the laws give
+  // there (a friction contact that slides, a layer that lets go), is taken
+  // again, shorter.
+  history_before_.assign(store.history.begin(), store.history.end());
+  for (;;) {
+    const double dt = clock.substep_length();
+    linearize(sim, dt, overlaps, first_overlap);
+    solve_network(sim, dt);
+    double longest = longest_accepted(sim, dt);
+    if (longest >= dt) {
+      apply_network(sim, dt);
+      reached_velocities(sim, dt);
+      longest = longest_accepted(sim, dt);
+      if (longest >= dt || !adaptive_ || dt <= 1.0 / max_substeps_) break;
+      withdraw_network(sim);
+    } else if (!adaptive_ || dt <= 1.0 / max_substeps_) {
+      apply_network(sim, dt);
+      break;
     }
+    clock.substep_dt = std::max(1.0 / max_substeps_, 0.9 * longest);
+    ++store.stats.interval_rejected;
+  }
+  report_overlaps(sim, overlaps, first_overlap);
+}
+
+void PairPipeline::reached_velocities(Simulation& sim, double dt) {
+  const bodies::Bodies& b = sim.bodies();
+  const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+    const auto k = static_cast<std::size_t>(body);
+    if (b.prescribed[k]) continue;
+    predicted_[k] = b.velocity[k] + (dt / b.mass[k]) * (b.force_fluid[k] + b.force_external[k] + b.force[k]);
+    predicted_angular_[k] =
+        b.angular_velocity[k] + network_.world_inertia()[k].inverse() * (dt * (b.torque_fluid[k] + b.torque[k]));
+  }
+}
+
+void PairPipeline::withdraw_network(Simulation& sim) {
+  bodies::Bodies& b = sim.bodies();
+  const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+    const auto k = static_cast<std::size_t>(body);
+    b.force[k] -= force_[k];
+    b.torque[k] -= torque_[k];
+  }
+  ContactStore& store = sim.contact_store();
+  std::copy(history_before_.begin(), history_before_.end(), store.history.begin());
+}
+
+void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::ptrdiff_t& first_overlap) {
+  const PairSlots& slots = sim.pair_slots();
+  ContactStore& store = sim.contact_store();
+  const bodies::Bodies& b = sim.bodies();
+  const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
+  const std::span<ImplicitNetwork::Link> links = network_.links();
+  long count_overlaps = 0;
+  std::ptrdiff_t first = n;
+#pragma omp parallel for schedule(static) reduction(+ : count_overlaps) reduction(min : first)
+  for (std::ptrdiff_t start = 0; start < n; start += static_cast<std::ptrdiff_t>(kBatch)) {
+    Batch& batch = batches_[static_cast<std::size_t>(thread_id())];
+    const auto f = static_cast<std::size_t>(start);
+    const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - start));
+    const std::span<const PairState> states(states_.data() + f, count);
+    const std::span<PairHistory> history(store.history.data() + f, count);
+    std::array<PairHistory, kBatch> trial;
+    std::copy(history.begin(), history.end(), trial.begin());
+    load_batch(slots, states, 0.0, std::span<PairHistory>(trial.data(), count), dt, batch, count);
+    store_batch(sim, f, states, batch, count_overlaps, first);
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t p = f + k;
       const PairState& s = states[k];
-      PairLoad& total = store.load[p];
-      total.force = lubrication[k].force + normal[k].force + friction[k].force;
-      total.torque_i = lubrication[k].torque_i + normal[k].torque_i + friction[k].torque_i;
-      total.torque_j = lubrication[k].torque_j + normal[k].torque_j + friction[k].torque_j;
-      store.force_lubrication[p] = lubrication[k].force;
-      store.force_normal[p] = normal[k].force;
-      store.force_friction[p] = friction[k].force;
-      store.gap[p] = s.gap;
-      store.frictional[p] = is_frictional[k];
+      if (!batch.frictional[k]) history[k] = PairHistory{};
+      normal_loads_[p] = batch.normal[k];
+      normal_force_[p] = batch.normal_force[k];
+      friction_force_[p] = batch.friction_normal_force[k];
+      normal_stiffness_[p] = slots.normal && slots.normal->linearized() ? slots.normal->stiffness(s) : 0.0;
+      PairResponse r;
+      if (slots.lubrication && slots.lubrication->linearized()) r = slots.lubrication->response(s);
+      r.normal += dt * normal_stiffness_[p];
+      if (batch.frictional[k] && slots.tangential && slots.tangential->linearized())
+        r.tangential += slots.tangential->response(s, batch.friction_normal_force[k], history[k], dt);
       const auto [i, j] = list_->pairs()[p];
       const auto si = static_cast<std::size_t>(i), sj = static_cast<std::size_t>(j);
-      // centre of j's body image minus centre of i's body
-      const Eigen::Vector3d centre_distance = s.normal * (s.gap + s.radius_i + s.radius_j);
-      store.branch[p] = centre_distance - (b.sphere_position[sj] - b.position[static_cast<std::size_t>(b.body[sj])]) +
-                        (b.sphere_position[si] - b.position[static_cast<std::size_t>(b.body[si])]);
-      if (s.gap <= 0.0) ++overlaps, first_overlap = std::min(first_overlap, static_cast<std::ptrdiff_t>(p));
+      ImplicitNetwork::Link& l = links[p];
+      l.body_i = b.body[si];
+      l.body_j = b.body[sj];
+      l.normal = s.normal;
+      l.arm_i = b.sphere_position[si] - b.position[static_cast<std::size_t>(l.body_i)] + s.arm_i() * s.normal;
+      l.arm_j = b.sphere_position[sj] - b.position[static_cast<std::size_t>(l.body_j)] - s.arm_j() * s.normal;
+      l.normal_coefficient = r.normal;
+      l.tangential_coefficient = r.tangential;
+      l.rotation_ii = r.rotation_ii;
+      l.rotation_ij = r.rotation_ij;
+      l.rotation_jj = r.rotation_jj;
     }
   }
-  store.stats.overlaps += overlaps;
-  if (overlaps > 0) {
-    const auto p = static_cast<std::size_t>(first_overlap);
-    store.stats.last_overlap = {sim.clock().step, list_->pairs()[p].first, list_->pairs()[p].second, store.gap[p]};
+  overlaps = count_overlaps;
+  first_overlap = first;
+}
+
+void PairPipeline::solve_network(Simulation& sim, double dt) {
+  ContactStore& store = sim.contact_store();
+  const bodies::Bodies& b = sim.bodies();
+  const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+    const auto k = static_cast<std::size_t>(body);
+    force_[k].setZero();
+    torque_[k].setZero();
   }
-  if (overlaps > 0 && fail_on_overlap_) {
-    const auto [i, j] = list_->pairs()[static_cast<std::size_t>(first_overlap)];
+  gather(sim, store.load, force_, torque_);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+    const auto k = static_cast<std::size_t>(body);
+    rhs_linear_[k] = dt * (b.force_fluid[k] + b.force_external[k] + b.force[k] + force_[k]);
+    rhs_angular_[k] = dt * (b.torque_fluid[k] + b.torque[k] + torque_[k]);
+  }
+  const ImplicitNetwork::Result solved =
+      network_.solve(b, store, dt, rhs_linear_, rhs_angular_, tolerance_, max_iterations_);
+  ContactStats& stats = store.stats;
+  ++stats.interval_solves;
+  stats.interval_iterations += solved.iterations;
+  stats.interval_max_iterations = std::max(stats.interval_max_iterations, solved.iterations);
+  if (!solved.converged) {
     std::ostringstream m;
-    m << "step " << sim.clock().step << ", sub-step " << sim.clock().substep + 1 << " (lattice time "
-      << sim.clock().substep_time() << "): spheres " << i << " (body id "
-      << b.id[static_cast<std::size_t>(b.body[static_cast<std::size_t>(i)])] << ") and " << j << " (body id "
-      << b.id[static_cast<std::size_t>(b.body[static_cast<std::size_t>(j)])] << ") overlap (gap "
-      << store.gap[static_cast<std::size_t>(first_overlap)] << " dx; " << overlaps
-      << " overlapping pairs). The sub-steps do not resolve the contact forces: keep contacts.adaptive on, lower "
-         "contacts.gap_fraction or raise contacts.max_substeps (or set contacts.overlap: count to go on).";
+    m << "step " << sim.clock().step << ", sub-step " << sim.clock().substep + 1
+      << ": the implicit contact solve did not reach contacts.tolerance = " << tolerance_ << " in "
+      << max_iterations_ << " iterations (" << list_->pairs().size()
+      << " pairs). Raise contacts.max_iterations or contacts.tolerance, or shorten the sub-steps "
+         "(contacts.gap_fraction, contacts.substeps).";
     throw RunError(m.str());
   }
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+    const auto k = static_cast<std::size_t>(body);
+    predicted_[k] = b.velocity[k] + network_.linear()[k];
+    predicted_angular_[k] = b.angular_velocity[k] + network_.angular()[k];
+  }
+}
 
-  gather(sim, store.load);
-  if (slots.lubrication && slots.lubrication->implicit()) evaluate_implicit_lubrication(sim);
+double PairPipeline::longest_accepted(const Simulation& sim, double dt) const {
+  const bodies::Bodies& b = sim.bodies();
+  const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
+  double longest = kInfinity;
+#pragma omp parallel for schedule(static) reduction(min : longest)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const auto p = static_cast<std::size_t>(k);
+    const PairState& s = states_[p];
+    if (!(s.gap > 0.0)) continue;
+    const auto [i, j] = list_->pairs()[p];
+    const double approach = relative_velocity(b, static_cast<std::size_t>(i), static_cast<std::size_t>(j),
+                                              image_velocity_[p], predicted_.data(), predicted_angular_.data())
+                                .dot(s.normal);
+    if (approach * dt > gap_fraction_ * s.gap) longest = std::min(longest, gap_fraction_ * s.gap / approach);
+  }
+  return longest;
+}
+
+void PairPipeline::apply_network(Simulation& sim, double dt) {
+  const PairSlots& slots = sim.pair_slots();
+  ContactStore& store = sim.contact_store();
+  const bodies::Bodies& b = sim.bodies();
+  const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t first = 0; first < n; first += static_cast<std::ptrdiff_t>(kBatch)) {
+    Batch& batch = batches_[static_cast<std::size_t>(thread_id())];
+    const auto f = static_cast<std::size_t>(first);
+    const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - first));
+    const std::span<PairState> states(batch.state.data(), count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto [i, j] = list_->pairs()[f + k];
+      const auto si = static_cast<std::size_t>(i), sj = static_cast<std::size_t>(j);
+      states[k] = states_[f + k];
+      states[k].velocity =
+          relative_velocity(b, si, sj, image_velocity_[f + k], predicted_.data(), predicted_angular_.data());
+      states[k].omega_i = predicted_angular_[static_cast<std::size_t>(b.body[si])];
+      states[k].omega_j = predicted_angular_[static_cast<std::size_t>(b.body[sj])];
+    }
+    const std::span<PairLoad> lubrication(batch.lubrication.data(), count), friction(batch.friction.data(), count);
+    std::fill(lubrication.begin(), lubrication.end(), PairLoad{});
+    std::fill(friction.begin(), friction.end(), PairLoad{});
+    if (slots.lubrication) slots.lubrication->evaluate(states, 0.0, lubrication);
+    if (slots.tangential) {
+      const std::span<std::uint8_t> is_frictional(batch.frictional.data(), count);
+      for (std::size_t k = 0; k < count; ++k) is_frictional[k] = store.frictional[f + k];
+      slots.tangential->evaluate(states, is_frictional, std::span<const double>(friction_force_.data() + f, count),
+                                 std::span<PairHistory>(store.history.data() + f, count), dt, friction);
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t p = f + k;
+      // the normal load at h_1 = h_0 - dt u_1, linearised; it never pulls
+      const double increment =
+          std::max(-normal_force_[p], dt * normal_stiffness_[p] * states[k].approach_speed());
+      PairLoad normal = normal_loads_[p];
+      normal.force -= increment * states[k].normal;
+      PairLoad& total = store.load[p];
+      total.force = lubrication[k].force + normal.force + friction[k].force;
+      total.torque_i = lubrication[k].torque_i + normal.torque_i + friction[k].torque_i;
+      total.torque_j = lubrication[k].torque_j + normal.torque_j + friction[k].torque_j;
+      store.force_lubrication[p] = lubrication[k].force;
+      store.force_normal[p] = normal.force;
+      store.force_friction[p] = friction[k].force;
+    }
+  }
+  // The bodies' contact loads, kept for the next sub-step's plan.
+  const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+    const auto k = static_cast<std::size_t>(body);
+    force_[k].setZero();
+    torque_[k].setZero();
+  }
+  gather(sim, store.load, force_, torque_);
+  bodies::Bodies& bodies = sim.bodies();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+    const auto k = static_cast<std::size_t>(body);
+    bodies.force[k] += force_[k];
+    bodies.torque[k] += torque_[k];
+  }
 }
 
 void PairPipeline::evaluate_implicit_lubrication(Simulation& sim) {
@@ -306,7 +588,7 @@ void PairPipeline::evaluate_implicit_lubrication(Simulation& sim) {
       const auto [i, j] = list_->pairs()[f + k];
       states[k] = states_[f + k];
       states[k].velocity = relative_velocity(b, static_cast<std::size_t>(i), static_cast<std::size_t>(j),
-                                             image_velocity_[f + k], predicted_.data());
+                                             image_velocity_[f + k], predicted_.data(), b.angular_velocity.data());
     }
     const std::span<PairLoad> loads(lubrication_loads_.data() + f, count);
     sim.pair_slots().lubrication->evaluate(states, dt, loads);
@@ -322,8 +604,13 @@ void PairPipeline::evaluate_implicit_lubrication(Simulation& sim) {
 }
 
 void PairPipeline::gather(Simulation& sim, std::span<const PairLoad> loads) const {
+  gather(sim, loads, sim.bodies().force, sim.bodies().torque);
+}
+
+void PairPipeline::gather(const Simulation& sim, std::span<const PairLoad> loads, std::span<Eigen::Vector3d> forces,
+                          std::span<Eigen::Vector3d> torques) const {
   const ContactStore& store = sim.contact_store();
-  bodies::Bodies& b = sim.bodies();
+  const bodies::Bodies& b = sim.bodies();
   // Each body sums the loads of its own spheres' pairs.
   const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
 #pragma omp parallel for schedule(static)
@@ -342,8 +629,8 @@ void PairPipeline::gather(Simulation& sim, std::span<const PairLoad> loads) cons
         torque += (as_i ? load.torque_i : load.torque_j) + arm.cross(f);
       }
     }
-    b.force[bb] += force;
-    b.torque[bb] += torque;
+    forces[bb] += force;
+    torques[bb] += torque;
   }
 }
 

@@ -20,11 +20,23 @@
 //   every body sums its own spheres' pairs, so results do not depend on the
 //   thread count). An implicit lubrication law runs in a second pass, on the
 //   velocities the bodies reach under all other loads.
+// integration: explicit (above) or implicit. Implicit takes every law that
+//   gives its linear response (PairLaw::linearized) into one linearly
+//   implicit Euler step of the bodies' velocities over the contact network
+//   (ImplicitNetwork.hpp): the loads at the sub-step's start and their
+//   responses give (M + dt J^T C J) dV = dt F, solved by conjugate gradients;
+//   the laws are then evaluated on V_1 = V_0 + dV (lubrication on V_1, the
+//   normal load at h_0 plus dt k_n u_1 with u_1 the approach speed, the
+//   tangential law advancing its spring with V_1, the gate kept from the
+//   start), so the bodies receive the loads of the solve. Those laws' stable
+//   intervals then no longer bound the sub-step: the gap criterion does.
 #include <memory>
 #include <vector>
 
 #include "framework/bodies/NeighbourList.hpp"
+#include "framework/contacts/ImplicitNetwork.hpp"
 #include "framework/contacts/PairLaw.hpp"
+#include "framework/contacts/PairSlots.hpp"
 #include "framework/core/Module.hpp"
 
 namespace oobleck {
@@ -46,21 +58,6 @@ class PairPipeline final : public Module {
   void archive(StateArchive& archive) override { list_->archive(archive); }
 
  private:
-  /// The pairs' states at the start of the sub-step (states_), which serve
-  /// the plan and the forces, and with `adaptive` the sub-step's length.
-  void fill_and_plan(Simulation& sim, double t);
-  /// Fills states[k] for pairs [first, first + states.size()) of the list at
-  /// lattice time t, and their image velocities.
-  void fill_states(const Simulation& sim, std::size_t first, std::span<PairState> states, double t);
-  /// The shortest sub-step the pairs [first, first + states.size()) want.
-  double shortest_wanted(const bodies::Bodies& b, std::size_t first, std::span<const PairState> states) const;
-  void count_substeps(Simulation& sim);
-  void evaluate(Simulation& sim);
-  /// Second pass for an implicit lubrication law (PairLaw.hpp).
-  void evaluate_implicit_lubrication(Simulation& sim);
-  /// Adds each pair's load to its bodies' force and torque.
-  void gather(Simulation& sim, std::span<const PairLoad> loads) const;
-
   static constexpr std::size_t kBatch = 64;
   /// Scratch for one batch, one per thread.
   struct Batch {
@@ -70,6 +67,49 @@ class PairPipeline final : public Module {
     std::array<std::uint8_t, kBatch> frictional;
   };
 
+  /// The pairs' states at the start of the sub-step (states_), which serve
+  /// the plan and the forces, and with `adaptive` the sub-step's length.
+  void fill_and_plan(Simulation& sim, double t);
+  /// Fills states[k] for pairs [first, first + states.size()) of the list at
+  /// lattice time t, and their image velocities.
+  void fill_states(const Simulation& sim, std::size_t first, std::span<PairState> states, double t);
+  /// The shortest sub-step the pairs [first, first + states.size()) want.
+  double shortest_wanted(const bodies::Bodies& b, std::size_t first, std::span<const PairState> states) const;
+  void count_substeps(Simulation& sim);
+  /// All slots on a batch of pairs at their states; the lubrication law
+  /// with `lubrication_dt` (skipped if it is implicit and that is negative).
+  void load_batch(const PairSlots& slots, std::span<const PairState> states, double lubrication_dt,
+                  std::span<PairHistory> history, double dt, Batch& batch, std::size_t count) const;
+  /// Writes a batch's loads by part and its geometry into the store; counts its overlaps.
+  void store_batch(Simulation& sim, std::size_t first, std::span<const PairState> states, const Batch& batch,
+                   long& overlaps, std::ptrdiff_t& first_overlap) const;
+  /// Counts the sub-step's overlaps; fails the run at one if so configured.
+  void report_overlaps(Simulation& sim, long overlaps, std::ptrdiff_t first_overlap) const;
+  void evaluate(Simulation& sim);
+  /// The implicit integration's sub-step (integration: implicit): the
+  /// loads and responses at the start, the network solve, and the loads at
+  /// the solved velocities; a step that would close a gap by more than
+  /// gap_fraction of it is taken again, shorter.
+  void evaluate_network(Simulation& sim);
+  void linearize(Simulation& sim, double dt, long& overlaps, std::ptrdiff_t& first_overlap);
+  /// Solves for the velocities at the sub-step's end (predicted_, predicted_angular_).
+  void solve_network(Simulation& sim, double dt);
+  /// The longest sub-step over which no pair closes by more than gap_fraction
+  /// of its gap at the solved velocities (infinity: no pair closes).
+  double longest_accepted(const Simulation& sim, double dt) const;
+  /// The loads at the solved velocities, added to the bodies'.
+  void apply_network(Simulation& sim, double dt);
+  /// The velocities the bodies reach over dt under their loads (predicted_, predicted_angular_).
+  void reached_velocities(Simulation& sim, double dt);
+  /// Takes apply_network's loads back and restores the pairs' history.
+  void withdraw_network(Simulation& sim);
+  /// Second pass for an implicit lubrication law (PairLaw.hpp).
+  void evaluate_implicit_lubrication(Simulation& sim);
+  /// Adds each pair's load to its bodies' force and torque.
+  void gather(Simulation& sim, std::span<const PairLoad> loads) const;
+  void gather(const Simulation& sim, std::span<const PairLoad> loads, std::span<Eigen::Vector3d> force,
+              std::span<Eigen::Vector3d> torque) const;
+
   std::unique_ptr<bodies::NeighbourList> list_;
   std::vector<Batch> batches_;
   std::vector<PairState> states_;                // per pair, at the start of the sub-step
@@ -77,6 +117,16 @@ class PairPipeline final : public Module {
   std::vector<PairLoad> lubrication_loads_;      // per pair, implicit pass
   std::vector<Eigen::Vector3d> predicted_;  // per body: held accelerations (plan), predicted velocities (implicit pass)
   std::vector<const PairLaw*> laws_;        // the filled slots with a range (for planning)
+  // implicit integration
+  ImplicitNetwork network_;
+  std::vector<PairLoad> normal_loads_;                 // per pair: the normal law's load at h_0
+  std::vector<double> normal_force_, normal_stiffness_, friction_force_;  // per pair
+  std::vector<Eigen::Vector3d> force_, torque_, rhs_linear_, rhs_angular_;  // per body
+  std::vector<Eigen::Vector3d> predicted_angular_;  // per body: omega at the sub-step's end
+  std::vector<PairHistory> history_before_;          // per pair, for a sub-step taken again
+  bool implicit_ = false;
+  double tolerance_ = 1e-8;
+  int max_iterations_ = 500;
   double range_ = 0.0;
   bool adaptive_ = true, fail_on_overlap_ = true, capped_ = false;
   int substeps_ = 1, max_substeps_ = 1000;

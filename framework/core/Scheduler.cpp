@@ -92,9 +92,10 @@ void Scheduler::step(Simulation& sim) {
       const double remaining = 1.0 - clock.substep_start;
       clock.substep_dt = remaining / std::max(1, clock.planned_substeps - clock.substep);
       run_phase(Phase::neighbours, sim);  // may shorten substep_dt
+      if (clock.substep_dt >= remaining * (1.0 - 1e-12)) clock.substep_dt = remaining;
+      run_phase(Phase::pair_forces, sim);  // may shorten it further (a rejected implicit step)
       const bool last = clock.substep_dt >= remaining * (1.0 - 1e-12);
-      if (last) clock.substep_dt = remaining;
-      for (Phase p : {Phase::pair_forces, Phase::integrate, Phase::constraints}) run_phase(p, sim);
+      for (Phase p : {Phase::integrate, Phase::constraints}) run_phase(p, sim);
       ++clock.substep;
       if (last) break;
       clock.substep_start += clock.substep_dt;

@@ -23,12 +23,13 @@ struct LudingSpring {
   double mu_static;   // mu_s
   double mu_kinetic;  // mu_k <= mu_s
 
-  /// Advances the spring in `history` over dt and returns the friction force on i.
-  Eigen::Vector3d operator()(const contacts::PairState& p, double normal_force, contacts::PairHistory& history,
-                             double dt) const {
+  /// Steps 1 to 3: the spring turned and stretched over dt, and the trial force.
+  struct Trial {
+    Eigen::Vector3d spring, force;
+  };
+  Trial trial(const contacts::PairState& p, const contacts::PairHistory& history, double dt) const {
     const Eigen::Vector3d& n = p.normal;
-    if (!history.engaged) history = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), true};
-    Eigen::Vector3d xi = history.spring;
+    Eigen::Vector3d xi = history.engaged ? history.spring : Eigen::Vector3d::Zero();
     const double length = xi.norm();
     if (length > 0.0) {
       xi -= xi.dot(n) * n;
@@ -38,13 +39,25 @@ struct LudingSpring {
     }
     const Eigen::Vector3d vt = p.tangential_velocity();
     xi += vt * dt;
-    Eigen::Vector3d force = -stiffness * xi - damping * vt;
-    const double trial = force.norm();
-    if (trial > mu_static * normal_force) {
-      force *= mu_kinetic * normal_force / trial;
-      xi = -(force + damping * vt) / stiffness;
+    return {xi, -stiffness * xi - damping * vt};
+  }
+
+  /// Whether the trial force over dt stays within static friction.
+  bool sticks(const contacts::PairState& p, double normal_force, const contacts::PairHistory& history,
+              double dt) const {
+    return trial(p, history, dt).force.norm() <= mu_static * normal_force;
+  }
+
+  /// Advances the spring in `history` over dt and returns the friction force on i.
+  Eigen::Vector3d operator()(const contacts::PairState& p, double normal_force, contacts::PairHistory& history,
+                             double dt) const {
+    auto [xi, force] = trial(p, history, dt);
+    const double magnitude = force.norm();
+    if (magnitude > mu_static * normal_force) {
+      force *= mu_kinetic * normal_force / magnitude;
+      xi = -(force + damping * p.tangential_velocity()) / stiffness;
     }
-    history.spring = xi;
+    history = {xi, Eigen::Vector3d::Zero(), true};
     return force;
   }
 };

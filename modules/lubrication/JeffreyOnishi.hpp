@@ -27,6 +27,7 @@
 // and C_ii + C_ij = -B_i d at contact, d = a_i + a_j). Lattice units.
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -83,6 +84,16 @@ struct JeffreyOnishi {
     }
     if (h < shear_cutoff) shear = k * L.shear * ai * (4.0 / 15.0) * l * (2.0 + l + 2.0 * l * l) / (l1 * l1 * l1);
     return {squeeze, shear};
+  }
+
+  /// The rotation term's torques per unit tangential angular velocity now,
+  /// 6 pi eta L (C_ii, C_ij, C_jj) (0 beyond its cutoff).
+  std::array<double, 3> rotation_resistance(const contacts::PairState& p) const {
+    const double h = std::max(p.gap, smallest_gap);
+    if (!(h < rotation_cutoff)) return {0.0, 0.0, 0.0};
+    const double ai = p.radius_i, aj = p.radius_j, L = 6.0 * std::numbers::pi * viscosity * logarithms(h).rotation;
+    return {L * (8.0 / 15.0) * ai * ai * ai * aj / (ai + aj), L * (2.0 / 15.0) * ai * ai * aj * aj / (ai + aj),
+            L * (8.0 / 15.0) * aj * aj * aj * ai / (ai + aj)};
   }
 
   /// Load on the pair. dt > 0: backward Euler for the pair alone, each

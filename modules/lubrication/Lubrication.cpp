@@ -69,6 +69,12 @@ double LubricationLaw::stable_interval(const contacts::PairState& p) const {
   return 2.0 * p.reduced_mass / std::max(squeeze, shear);
 }
 
+contacts::PairResponse LubricationLaw::response(const contacts::PairState& p) const {
+  const auto [squeeze, shear] = law_.resistance(p);
+  const auto [ii, ij, jj] = law_.rotation_resistance(p);
+  return {squeeze, shear, ii, ij, jj};
+}
+
 void LubricationLaw::evaluate(std::span<const contacts::PairState> pairs, double dt,
                               std::span<contacts::PairLoad> loads) const {
   for (std::size_t k = 0; k < pairs.size(); ++k) loads[k] = law_(pairs[k], implicit_ ? dt : 0.0);

@@ -14,7 +14,10 @@
 // other loads, and R / (1 + R dt / m_red) on those is backward Euler for
 // the pair (unconditionally stable, and the right terminal velocity F / R);
 // it sets no stable interval, the gap criterion of the sub-steps still
-// applies. bench/README.md compares the two.
+// applies. bench/README.md compares the two. Under the pipeline's own
+// implicit integration (contacts.integration: implicit) the law gives its
+// squeeze and shear resistances to the network solve instead, and this key
+// is not used.
 #include "framework/contacts/LawModule.hpp"
 #include "framework/contacts/PairLaw.hpp"
 #include "modules/lubrication/JeffreyOnishi.hpp"
@@ -30,6 +33,8 @@ class LubricationLaw final : public contacts::LubricationLaw {
                 std::span<contacts::PairLoad> loads) const override;
   std::string describe() const override;
   bool implicit() const override { return implicit_; }
+  bool linearized() const override { return true; }
+  contacts::PairResponse response(const contacts::PairState& pair) const override;
 
  private:
   JeffreyOnishi law_;

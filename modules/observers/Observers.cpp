@@ -125,6 +125,9 @@ void Observers::configure(const ConfigNode& own, Simulation& sim) {
     substeps_mean_ =
         ts.declare("substeps_mean", dim::none, "sub-steps per fluid step, mean since the last observation");
     substeps_max_ = ts.declare("substeps_max", dim::none, "sub-steps per fluid step, most since the last observation");
+    solver_iterations_ = ts.declare("solver_iterations", dim::none,
+                                    "implicit contacts: conjugate-gradient iterations per sub-step, mean since the "
+                                    "last observation (0 with explicit contacts)");
     overlaps_ = ts.declare("overlaps", dim::none, "pair evaluations at a gap <= 0 so far");
     contact_count_ = ts.declare("contacts", dim::none, "pairs the normal law pushes (gap < d_c)");
     frictional_count_ = ts.declare("frictional_contacts", dim::none, "pairs the friction gate holds frictional");
@@ -179,6 +182,10 @@ void Observers::observe_contacts(Simulation& sim, long step) {
   ts.record(substeps_mean_, step,
             steps > 0 ? static_cast<double>(stats.interval_substeps) / steps : sim.clock().planned_substeps);
   ts.record(substeps_max_, step, steps > 0 ? stats.interval_max_substeps : sim.clock().planned_substeps);
+  ts.record(solver_iterations_, step,
+            stats.interval_solves > 0
+                ? static_cast<double>(stats.interval_iterations) / static_cast<double>(stats.interval_solves)
+                : 0.0);
   ts.record(overlaps_, step, static_cast<double>(stats.overlaps));
   const contacts::Coordination z = contacts::coordination(sim.contact_store(), sim.bodies(), rattler_count_, counts_);
   ts.record(contact_count_, step, static_cast<double>(z.contacts));
@@ -191,6 +198,9 @@ void Observers::observe_contacts(Simulation& sim, long step) {
   ts.record(backbone_, step, z.backbone);
   stats.interval_steps = stats.interval_substeps = 0;
   stats.interval_max_substeps = 0;
+  stats.interval_solves = stats.interval_iterations = 0;
+  stats.interval_max_iterations = 0;
+  stats.interval_rejected = 0;
 }
 
 void Observers::observe_pair_resistance(Simulation& sim, long step) {

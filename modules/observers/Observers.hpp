@@ -29,6 +29,7 @@
 //   viscous_number              Iv = eta_f |shear_rate| / P                     } shear rate
 // Pair pipeline, when a module fills a pair-law slot:
 //   substeps_mean, substeps_max sub-steps per fluid step since the last observation
+//   solver_iterations           CG iterations per sub-step of the implicit contacts
 //   overlaps                    pair evaluations at a gap <= 0 so far
 //   contacts                    pairs the normal law pushes (gap < d_c)
 //   frictional_contacts         pairs the friction gate holds frictional
@@ -78,7 +79,7 @@ class Observers final : public Module {
   int mass_ = -1, kinetic_energy_ = -1, momentum_[3] = {-1, -1, -1}, shear_stress_ = -1;
   int volume_fraction_ = -1;
   int bodies_energy_ = -1, bodies_momentum_[3] = {-1, -1, -1}, drag_coefficient_ = -1;
-  int substeps_mean_ = -1, substeps_max_ = -1, overlaps_ = -1, contact_count_ = -1, frictional_count_ = -1,
+  int substeps_mean_ = -1, substeps_max_ = -1, solver_iterations_ = -1, overlaps_ = -1, contact_count_ = -1, frictional_count_ = -1,
       frictional_fraction_ = -1, coordination_ = -1, coordination_frictional_ = -1, backbone_ = -1;
   int rattler_count_ = 4;
   std::vector<int> counts_;

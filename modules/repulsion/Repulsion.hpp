@@ -14,6 +14,8 @@ class RepulsionLaw final : public contacts::NormalLaw {
   explicit RepulsionLaw(ContactRepulsion law) : law_(law) {}
   double range() const override { return law_.thickness; }
   double stable_interval(const contacts::PairState& pair) const override;
+  bool linearized() const override { return true; }
+  double stiffness(const contacts::PairState& pair) const override { return law_.stiffness(pair.gap); }
   void evaluate(std::span<const contacts::PairState> pairs, std::span<double> normal_force,
                 std::span<contacts::PairLoad> loads) const override;
   std::string describe() const override;

@@ -1,0 +1,192 @@
+#include "framework/contacts/ImplicitNetwork.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "framework/contacts/ContactStore.hpp"
+
+namespace oobleck::contacts {
+namespace {
+
+using Vectors = std::span<const Eigen::Vector3d>;
+
+/// Bodies per block of the dot products: blocks are summed in order, so the
+/// result does not depend on the thread count.
+constexpr std::ptrdiff_t kBlock = 64;
+
+Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d m;
+  m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return m;
+}
+
+/// C_p = c_t I + (c_n - c_t) n n^T.
+Eigen::Matrix3d coefficient_matrix(const ImplicitNetwork::Link& l) {
+  return l.tangential_coefficient * Eigen::Matrix3d::Identity() +
+         (l.normal_coefficient - l.tangential_coefficient) * l.normal * l.normal.transpose();
+}
+
+/// sum over bodies of a_b . b_b + c_b . d_b, in blocks summed in order.
+double dot(Vectors a, Vectors b, Vectors c, Vectors d, std::vector<double>& partial) {
+  const auto n = static_cast<std::ptrdiff_t>(a.size());
+  const std::ptrdiff_t blocks = (n + kBlock - 1) / kBlock;
+  partial.assign(static_cast<std::size_t>(blocks), 0.0);
+#pragma omp parallel for schedule(static) if (n > 4 * kBlock)
+  for (std::ptrdiff_t k = 0; k < blocks; ++k) {
+    double s = 0.0;
+    for (std::ptrdiff_t i = k * kBlock; i < std::min(n, (k + 1) * kBlock); ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      s += a[u].dot(b[u]) + c[u].dot(d[u]);
+    }
+    partial[static_cast<std::size_t>(k)] = s;
+  }
+  double sum = 0.0;
+  for (const double s : partial) sum += s;
+  return sum;
+}
+
+}  // namespace
+
+void ImplicitNetwork::resize(std::size_t pairs, std::size_t bodies) {
+  links_.resize(pairs);
+  for (auto* v : {&pair_force_, &pair_torque_i_, &pair_torque_j_}) v->resize(pairs);
+  for (auto* v : {&inertia_, &block_linear_, &block_angular_}) v->resize(bodies);
+  for (auto* v : {&dv_linear_, &dv_angular_, &r_linear_, &r_angular_, &z_linear_, &z_angular_, &p_linear_,
+                  &p_angular_, &y_linear_, &y_angular_})
+    v->resize(bodies);
+}
+
+void ImplicitNetwork::pair_forces(Vectors x_linear, Vectors x_angular) {
+  const auto n = static_cast<std::ptrdiff_t>(links_.size());
+#pragma omp for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const Link& l = links_[static_cast<std::size_t>(k)];
+    const auto i = static_cast<std::size_t>(l.body_i), j = static_cast<std::size_t>(l.body_j);
+    const Eigen::Vector3d w =
+        x_linear[i] + x_angular[i].cross(l.arm_i) - x_linear[j] - x_angular[j].cross(l.arm_j);
+    pair_force_[static_cast<std::size_t>(k)] =
+        -(l.tangential_coefficient * w + (l.normal_coefficient - l.tangential_coefficient) * l.normal.dot(w) * l.normal);
+    const Eigen::Vector3d wi = x_angular[i] - l.normal.dot(x_angular[i]) * l.normal;
+    const Eigen::Vector3d wj = x_angular[j] - l.normal.dot(x_angular[j]) * l.normal;
+    pair_torque_i_[static_cast<std::size_t>(k)] = -(l.rotation_ii * wi + l.rotation_ij * wj);
+    pair_torque_j_[static_cast<std::size_t>(k)] = -(l.rotation_ij * wi + l.rotation_jj * wj);
+  }
+}
+
+void ImplicitNetwork::apply(const bodies::Bodies& b, const ContactStore& store, double dt, Vectors x_linear,
+                            Vectors x_angular) {
+  const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
+#pragma omp parallel
+  {
+    pair_forces(x_linear, x_angular);
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+      const auto bb = static_cast<std::size_t>(body);
+      if (b.prescribed[bb]) {
+        y_linear_[bb] = x_linear[bb];
+        y_angular_[bb] = x_angular[bb];
+        continue;
+      }
+      Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+      for (int s = b.first_sphere[bb]; s < b.first_sphere[bb] + b.number_of_spheres[bb]; ++s)
+        for (int e = store.sphere_offset[static_cast<std::size_t>(s)];
+             e < store.sphere_offset[static_cast<std::size_t>(s) + 1]; ++e) {
+          const int entry = store.sphere_pairs[static_cast<std::size_t>(e)];
+          const auto p = static_cast<std::size_t>(entry >> 1);
+          const Eigen::Vector3d& f = pair_force_[p];
+          if ((entry & 1) == 0) {
+            force += f;
+            torque += links_[p].arm_i.cross(f) + pair_torque_i_[p];
+          } else {
+            force -= f;
+            torque += pair_torque_j_[p] - links_[p].arm_j.cross(f);
+          }
+        }
+      y_linear_[bb] = b.mass[bb] * x_linear[bb] - dt * force;
+      y_angular_[bb] = inertia_[bb] * x_angular[bb] - dt * torque;
+    }
+  }
+}
+
+void ImplicitNetwork::factor_blocks(const bodies::Bodies& b, const ContactStore& store, double dt) {
+  const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+    const auto bb = static_cast<std::size_t>(body);
+    const Eigen::Matrix3d R = b.orientation[bb].toRotationMatrix();
+    inertia_[bb] = R * b.inertia[bb].asDiagonal() * R.transpose();
+    if (b.prescribed[bb]) {
+      block_linear_[bb].setIdentity();
+      block_angular_[bb].setIdentity();
+      continue;
+    }
+    Eigen::Matrix3d linear = b.mass[bb] * Eigen::Matrix3d::Identity(), angular = inertia_[bb];
+    for (int s = b.first_sphere[bb]; s < b.first_sphere[bb] + b.number_of_spheres[bb]; ++s)
+      for (int e = store.sphere_offset[static_cast<std::size_t>(s)];
+           e < store.sphere_offset[static_cast<std::size_t>(s) + 1]; ++e) {
+        const int entry = store.sphere_pairs[static_cast<std::size_t>(e)];
+        const Link& l = links_[static_cast<std::size_t>(entry >> 1)];
+        const Eigen::Matrix3d C = coefficient_matrix(l);
+        const bool as_i = (entry & 1) == 0;
+        const Eigen::Matrix3d A = cross_matrix(as_i ? l.arm_i : l.arm_j);
+        const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - l.normal * l.normal.transpose();
+        linear += dt * C;
+        angular += dt * (A.transpose() * C * A + (as_i ? l.rotation_ii : l.rotation_jj) * P);
+      }
+    block_linear_[bb] = linear.inverse();
+    block_angular_[bb] = angular.inverse();
+  }
+}
+
+ImplicitNetwork::Result ImplicitNetwork::solve(const bodies::Bodies& b, const ContactStore& store, double dt,
+                                               Vectors rhs_linear, Vectors rhs_angular, double tolerance,
+                                               int max_iterations) {
+  const auto n = static_cast<std::ptrdiff_t>(b.size());
+  std::vector<double>& partial = partial_;
+  factor_blocks(b, store, dt);
+  // x = 0, r = b, z = P r, p = z
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    const bool free = !b.prescribed[u];
+    dv_linear_[u].setZero();
+    dv_angular_[u].setZero();
+    r_linear_[u] = free ? rhs_linear[u] : Eigen::Vector3d::Zero();
+    r_angular_[u] = free ? rhs_angular[u] : Eigen::Vector3d::Zero();
+    z_linear_[u] = p_linear_[u] = block_linear_[u] * r_linear_[u];
+    z_angular_[u] = p_angular_[u] = block_angular_[u] * r_angular_[u];
+  }
+  double rz = dot(r_linear_, z_linear_, r_angular_, z_angular_, partial);
+  const double goal = tolerance * tolerance * rz;
+  Result result;
+  if (!(rz > 0.0)) return result;
+  while (result.iterations < max_iterations) {
+    ++result.iterations;
+    apply(b, store, dt, p_linear_, p_angular_);
+    const double alpha = rz / dot(p_linear_, y_linear_, p_angular_, y_angular_, partial);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      const auto u = static_cast<std::size_t>(k);
+      dv_linear_[u] += alpha * p_linear_[u];
+      dv_angular_[u] += alpha * p_angular_[u];
+      r_linear_[u] -= alpha * y_linear_[u];
+      r_angular_[u] -= alpha * y_angular_[u];
+      z_linear_[u] = block_linear_[u] * r_linear_[u];
+      z_angular_[u] = block_angular_[u] * r_angular_[u];
+    }
+    const double rz_next = dot(r_linear_, z_linear_, r_angular_, z_angular_, partial);
+    if (rz_next <= goal) return result;
+    const double beta = rz_next / rz;
+    rz = rz_next;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      const auto u = static_cast<std::size_t>(k);
+      p_linear_[u] = z_linear_[u] + beta * p_linear_[u];
+      p_angular_[u] = z_angular_[u] + beta * p_angular_[u];
+    }
+  }
+  result.converged = false;
+  return result;
+}
+
+}  // namespace oobleck::contacts

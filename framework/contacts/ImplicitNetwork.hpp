@@ -1,0 +1,93 @@
+#pragma once
+// The linear system of the pair pipeline's implicit integration
+// (contacts.integration: implicit; PairPipeline.hpp).
+//
+// Over a sub-step dt every pair's load answers a change dw of its contact
+// velocity linearly (PairResponse): dF_i = -C_p dw with
+//   C_p = c_n n n^T + c_t (I - n n^T),
+//   c_n = R_n + dt k_n          squeeze resistance and the contact's spring constant -dF_n/dh,
+//   c_t = R_t + dt k_t + g_t    shear resistance and a sticking friction spring,
+// and torques -P (r_ii dw_i + r_ij dw_j), -P (r_ij dw_i + r_jj dw_j) on the
+// tangential angular velocities (lubrication's rotation term),
+// w_p = J_p V the velocity of i's contact point relative to j's, V the
+// bodies' velocities and angular velocities. The linearly implicit
+// (Rosenbrock-) Euler step of the bodies' velocities is then
+//   (M + dt J^T C J) dV = dt F(X_0, V_0),     V_1 = V_0 + dV,
+// F the loads evaluated at the sub-step's start, M the masses and the
+// space-frame inertia tensors. The matrix is symmetric positive definite
+// (C_p >= 0), so it is solved by conjugate gradients, preconditioned by the
+// 3 x 3 translation and rotation blocks of each body (block Jacobi),
+// matrix-free: one pass over the pairs and one over the bodies per iteration,
+// both on all threads, each body summing its own pairs (no atomics, results
+// independent of the thread count).
+//
+// Stability: for one pair, m u' = -k x - R u, the step reads
+// u_1 (m + R dt + k dt^2) = m u_0 - dt k x_0 with x_1 = x_0 + dt u_1; its
+// amplification matrix has determinant 1 / (1 + a + b) and trace
+// (2 + a) / (1 + a + b) (a = R dt / m, b = k dt^2 / m), so both eigenvalues
+// lie inside the unit circle for every dt > 0 and tend to 0 as dt grows
+// (L-stable). Solving the network as one system, rather than each pair as if
+// alone, keeps this for a body pressed by many stiff contacts at once, where
+// a pair-by-pair update overshoots. The step is first order in dt; the
+// sub-steps resolve the motion (no gap closes by more than
+// contacts.gap_fraction of itself), not the stiffness.
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "framework/bodies/Bodies.hpp"
+
+namespace oobleck::contacts {
+
+class ContactStore;
+
+class ImplicitNetwork {
+ public:
+  /// One pair's row of J and its coefficients.
+  struct Link {
+    int body_i = 0, body_j = 0;
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitX();
+    Eigen::Vector3d arm_i = Eigen::Vector3d::Zero();  // body i's centre to the contact point [dx]
+    Eigen::Vector3d arm_j = Eigen::Vector3d::Zero();  // body j's centre to the contact point [dx]
+    double normal_coefficient = 0.0, tangential_coefficient = 0.0;
+    double rotation_ii = 0.0, rotation_ij = 0.0, rotation_jj = 0.0;
+  };
+  struct Result {
+    int iterations = 0;
+    bool converged = true;
+  };
+
+  /// Sizes the links to the pairs and the vectors to the bodies (no
+  /// allocation once they have reached their largest sizes).
+  void resize(std::size_t pairs, std::size_t bodies);
+  std::span<Link> links() { return links_; }
+
+  /// Solves (M + dt J^T C J) dV = rhs to a preconditioned residual below
+  /// `tolerance` times the right-hand side's; rhs and dV are the linear and
+  /// angular parts per body (prescribed bodies keep dV = 0).
+  Result solve(const bodies::Bodies& bodies, const ContactStore& store, double dt,
+               std::span<const Eigen::Vector3d> rhs_linear, std::span<const Eigen::Vector3d> rhs_angular,
+               double tolerance, int max_iterations);
+  std::span<const Eigen::Vector3d> linear() const { return dv_linear_; }
+  std::span<const Eigen::Vector3d> angular() const { return dv_angular_; }
+  /// Space-frame inertia tensors of the last solve.
+  std::span<const Eigen::Matrix3d> world_inertia() const { return inertia_; }
+
+ private:
+  /// Pair forces -C_p J_p x of a trial velocity change x, and the rotation torques.
+  void pair_forces(std::span<const Eigen::Vector3d> x_linear, std::span<const Eigen::Vector3d> x_angular);
+  /// y = (M + dt J^T C J) x, from the pair forces of x.
+  void apply(const bodies::Bodies& bodies, const ContactStore& store, double dt,
+             std::span<const Eigen::Vector3d> x_linear, std::span<const Eigen::Vector3d> x_angular);
+  /// The preconditioner's blocks, inverted.
+  void factor_blocks(const bodies::Bodies& bodies, const ContactStore& store, double dt);
+
+  std::vector<Link> links_;
+  std::vector<Eigen::Vector3d> pair_force_, pair_torque_i_, pair_torque_j_;
+  std::vector<Eigen::Matrix3d> inertia_, block_linear_, block_angular_;  // per body
+  std::vector<Eigen::Vector3d> dv_linear_, dv_angular_, r_linear_, r_angular_, z_linear_, z_angular_,
+      p_linear_, p_angular_, y_linear_, y_angular_;
+  std::vector<double> partial_;  // per block of bodies, for the dot products
+};
+
+}  // namespace oobleck::contacts

@@ -1,0 +1,126 @@
+// The pair pipeline's implicit integration (contacts.integration: implicit,
+// framework/contacts/ImplicitNetwork.hpp) against the explicit one and the
+// laws themselves: the equilibrium gap of a pressed pair (the paper's eq. 1
+// balanced by the push), the lubricated squeeze (Jeffrey & Onishi 1984, the
+// explicit strategy at fine sub-steps as reference), action equals reaction
+// and the conservation of momentum, and the refusal of bad settings.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "framework/core/Error.hpp"
+#include "framework/core/Simulation.hpp"
+#include "tests/support/TestSupport.hpp"
+
+using namespace oobleck;
+
+namespace {
+
+/// A fixed sphere at x = 20 and a free one (a = 4, density 2) at
+/// 28 + gap0, pushed towards it by `push`, Stokes drag for damping.
+std::string pressed_pair(double gap0, double push, const std::string& contacts, const std::string& extra = "") {
+  return "units: {tau: 1.0}\n"
+         "domain: {cells: [48, 24, 24]}\n"
+         "run: {steps: 1}\n"
+         "contacts: {" +
+         contacts +
+         "}\n"
+         "modules:\n"
+         "  shape_clumps:\n"
+         "    placement: list\n"
+         "    radius: 4\n"
+         "    density: 2\n"
+         "    body_force: [" +
+         test::num(-push) +
+         ", 0, 0]\n"
+         "    bodies: [{position: [20, 12, 12], prescribed: true}, {position: [" +
+         test::num(28.0 + gap0) +
+         ", 12, 12]}]\n"
+         "  coupling_stokes_drag: {}\n"
+         "  repulsion: {c0: 1.0e-3}\n" +
+         extra;
+}
+
+double gap_of(const Run& run) {
+  const auto& b = run.simulation().bodies();
+  return (b.position[1] - b.position[0]).norm() - 8.0;
+}
+
+}  // namespace
+
+TEST_CASE("implicit contacts settle a pressed pair at the explicit strategy's gap", "[physics][contacts][implicit]") {
+  // At rest F_rep(d) = push on both strategies; 1e-6 relative (the bound).
+  const std::string lubrication = "  lubrication: {}\n";
+  Run explicit_run = test::make_run_text(pressed_pair(0.02, 0.05, "integration: explicit", lubrication));
+  Run implicit_run = test::make_run_text(pressed_pair(0.02, 0.05, "integration: implicit", lubrication));
+  for (int s = 0; s < 4000; ++s) explicit_run.step(), implicit_run.step();
+  INFO("explicit " << gap_of(explicit_run) << ", implicit " << gap_of(implicit_run) << "; sub-steps "
+                   << explicit_run.simulation().clock().substeps << " and "
+                   << implicit_run.simulation().clock().substeps);
+  CHECK(gap_of(implicit_run) == Approx(gap_of(explicit_run)).epsilon(1e-6));
+  CHECK(implicit_run.simulation().clock().substeps == 1);
+  CHECK(implicit_run.simulation().contact_store().stats.overlaps == 0);
+}
+
+TEST_CASE("implicit contacts follow the explicit lubricated squeeze within 1 %", "[physics][contacts][implicit]") {
+  // A sphere pushed through the lubrication range towards a fixed one:
+  // the lubrication force along the way, sampled as the gap closes from 0.5
+  // to 0.02 dx, against the explicit strategy at fine sub-steps.
+  const std::string lubrication = "  lubrication: {}\n";
+  Run reference = test::make_run_text(pressed_pair(0.8, 0.01, "integration: explicit, stiffness_fraction: 0.05",
+                                                   lubrication));
+  Run run = test::make_run_text(pressed_pair(0.8, 0.01, "integration: implicit", lubrication));
+  const auto squeeze_at = [](Run& r, double gap) {
+    while (gap_of(r) > gap) r.step();
+    return r.simulation().contact_store().force_lubrication[0].norm();
+  };
+  for (double gap : {0.5, 0.2, 0.1, 0.05, 0.02}) {
+    const double expected = squeeze_at(reference, gap), got = squeeze_at(run, gap);
+    INFO("gap " << gap << ": explicit " << expected << ", implicit " << got);
+    CHECK(got == Approx(expected).epsilon(0.01));
+  }
+}
+
+TEST_CASE("implicit contacts: action equals reaction and momentum is conserved", "[physics][contacts][implicit]") {
+  // Three free spheres in a row squeezed together, no drag: the contact
+  // loads are internal, so the total momentum only changes by the external push.
+  Run run = test::make_run_text(
+      "units: {tau: 1.0}\n"
+      "domain: {cells: [48, 24, 24]}\n"
+      "run: {steps: 1}\n"
+      "contacts: {integration: implicit}\n"
+      "modules:\n"
+      "  shape_clumps:\n"
+      "    placement: list\n"
+      "    radius: 4\n"
+      "    bodies: [{position: [12, 12, 12], velocity: [1.0e-3, 0, 0]}, {position: [20.01, 12.3, 12]},\n"
+      "             {position: [28.02, 12, 12.2], velocity: [-1.0e-3, 1.0e-4, 0], angular_velocity: [0, 0, 1.0e-3]}]\n"
+      "  lubrication: {}\n"
+      "  repulsion: {c0: 1.0e-3}\n"
+      "  critical_load: {force: 1.0e-4}\n"
+      "  friction_luding: {mu: 0.5, stiffness: 0.05}\n");
+  const auto& b = run.simulation().bodies();
+  const Eigen::Vector3d before = b.momentum();
+  for (int s = 0; s < 300; ++s) run.step();
+  const Eigen::Vector3d after = b.momentum();
+  INFO("momentum before " << before.transpose() << ", after " << after.transpose());
+  CHECK((after - before).norm() <= 1e-14 * b.mass[0] * 1e-3 * 300);
+  const auto& store = run.simulation().contact_store();
+  REQUIRE(store.size() >= 2);
+  for (std::size_t p = 0; p < store.size(); ++p) {
+    const auto& load = store.load[p];
+    CHECK((store.force_lubrication[p] + store.force_normal[p] + store.force_friction[p] - load.force).norm() <=
+          1e-15 * (1.0 + load.force.norm()));
+  }
+}
+
+TEST_CASE("bad implicit-contact settings are refused naming the key", "[unit][contacts][implicit]") {
+  const auto scene = [](const std::string& contacts) { return pressed_pair(0.02, 0.05, contacts); };
+  CHECK_THROWS_WITH(test::make_run_text(scene("integration: rosenbrock")),
+                    Catch::Contains("integration") && Catch::Contains("explicit"));
+  CHECK_THROWS_WITH(test::make_run_text(scene("integration: implicit, tolerance: -1e-6")),
+                    Catch::Contains("tolerance"));
+  CHECK_THROWS_WITH(test::make_run_text(scene("integration: implicit, max_iterations: 0")),
+                    Catch::Contains("max_iterations"));
+}

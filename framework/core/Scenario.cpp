@@ -1,5 +1,6 @@
 #include "framework/core/Scenario.hpp"
 
+#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -20,11 +21,36 @@ YAML::Node parse(const std::string& text, const std::string& label) {
   }
 }
 
+/// Largest scenario file read; a scenario is a page of YAML, not data.
+constexpr std::uintmax_t kLargestScenario = 16u << 20;
+/// Longest run name: it names files, and file systems allow 255 bytes.
+constexpr std::size_t kLongestName = 200;
+
+/// Whether `name` can name the run's files inside the output folder: a plain
+/// file name of letters, digits and . _ + -, not starting with a dot.
+bool plain_file_name(const std::string& name) {
+  if (name.empty() || name.size() > kLongestName || name.front() == '.') return false;
+  for (const char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' || c == '+')) return false;
+  return true;
+}
+
 }  // namespace
 
 Scenario Scenario::from_file(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(file, error);
+  if (error || !std::filesystem::exists(status))
+    throw InputError("scenario '" + file.string() + "': cannot open the file (does it exist?).");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError("scenario '" + file.string() +
+                     "': not a regular file (a folder, FIFO or device cannot be read as a scenario).");
+  const std::uintmax_t size = std::filesystem::file_size(file, error);
+  if (error || size > kLargestScenario)
+    throw InputError("scenario '" + file.string() + "': " + std::to_string(size) + " bytes, more than the " +
+                     std::to_string(kLargestScenario >> 20) + " MiB a scenario file may have.");
   std::ifstream in(file);
-  if (!in) throw InputError("scenario '" + file.string() + "': cannot open the file (does it exist?).");
+  if (!in) throw InputError("scenario '" + file.string() + "': cannot open the file (is it readable?).");
   std::stringstream text;
   text << in.rdbuf();
   auto source = std::make_shared<ConfigSource>();
@@ -82,9 +108,23 @@ void Scenario::apply(const std::string& assignment, ConfigSource& source) {
 }
 
 std::string Scenario::name() const {
-  if (root_["name"] && root_["name"].IsScalar()) return root_["name"].Scalar();
+  const std::string allowed = "a plain file name of at most " + std::to_string(kLongestName) +
+                              " letters, digits and . _ + -, not starting with a dot (it names the run's files "
+                              "inside the output folder)";
+  if (root_["name"]) {
+    if (!root_["name"].IsScalar()) throw InputError(source_->file + ": name: must be " + allowed + ".");
+    const std::string name = root_["name"].Scalar();
+    if (!plain_file_name(name))
+      throw InputError(source_->file + ":" + std::to_string(root_["name"].Mark().line + 1) + ": name: '" + name +
+                       "' is not " + allowed + ".");
+    return name;
+  }
   const std::filesystem::path p(source_->file);
-  return p.has_stem() ? p.stem().string() : std::string("scenario");
+  const std::string stem = p.has_stem() ? p.stem().string() : std::string("scenario");
+  if (!plain_file_name(stem))
+    throw InputError(source_->file + ": the run is named after the file, '" + stem + "', which is not " + allowed +
+                     "; give the scenario a name: key.");
+  return stem;
 }
 
 }  // namespace oobleck

@@ -1,5 +1,6 @@
 #include "framework/core/StateArchive.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -10,14 +11,37 @@
 namespace oobleck {
 namespace {
 
-constexpr std::string_view kMagic = "oobleck checkpoint 1\n";
+constexpr std::string_view kMagic = "oobleck checkpoint 2\n";
+constexpr std::string_view kFormerMagic = "oobleck checkpoint ";
+/// The header after the magic line: payload byte count and checksum.
+constexpr std::size_t kHeader = 2 * sizeof(std::uint64_t);
 
 template <class T>
-T read_number(const std::vector<char>& data, std::size_t& cursor) {
+T read_number(const char* data, std::size_t& cursor) {
   T v{};
-  std::memcpy(&v, data.data() + cursor, sizeof(T));
+  std::memcpy(&v, data + cursor, sizeof(T));
   cursor += sizeof(T);
   return v;
+}
+template <class T>
+T read_number(const std::vector<char>& data, std::size_t& cursor) {
+  return read_number<T>(data.data(), cursor);
+}
+
+/// 64-bit checksum of the payload, eight bytes a step (FNV-1a's prime with a
+/// shift folding the high bits back): any changed, lost or added byte changes
+/// it but with probability 2^-64.
+std::uint64_t checksum(const char* data, std::size_t size) {
+  std::uint64_t h = 0xcbf29ce484222325ull ^ size;
+  std::size_t k = 0;
+  for (; k + 8 <= size; k += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, data + k, 8);
+    h = (h ^ word) * 0x100000001b3ull;
+    h ^= h >> 29;
+  }
+  for (; k < size; ++k) h = (h ^ static_cast<unsigned char>(data[k])) * 0x100000001b3ull;
+  return h ^ (h >> 32);
 }
 
 }  // namespace
@@ -28,11 +52,35 @@ StateArchive StateArchive::read(const std::filesystem::path& path) {
   StateArchive a;
   a.loading_ = true;
   a.source_ = path.string();
-  a.data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (a.data_.size() < kMagic.size() || std::string_view(a.data_.data(), kMagic.size()) != kMagic)
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw InputError("checkpoint '" + path.string() + "' is not a regular file.");
+  std::vector<char> file(std::istreambuf_iterator<char>(in), (std::istreambuf_iterator<char>()));
+  const std::string_view head(file.data(), std::min(file.size(), kMagic.size()));
+  if (head != kMagic) {
+    if (head.substr(0, std::min(head.size(), kFormerMagic.size())) == kFormerMagic && head.size() == kMagic.size())
+      throw InputError("checkpoint '" + path.string() + "' is of another format ('" +
+                       std::string(head.substr(0, head.size() - 1)) + "'; this oobleck reads '" +
+                       std::string(kMagic.substr(0, kMagic.size() - 1)) + "'): rerun from the start.");
     throw InputError("'" + path.string() + "' is not an oobleck checkpoint (it does not start with '" +
                      std::string(kMagic.substr(0, kMagic.size() - 1)) + "').");
-  a.cursor_ = kMagic.size();
+  }
+  if (file.size() < kMagic.size() + kHeader)
+    throw InputError("checkpoint '" + path.string() + "' is truncated in its header.");
+  std::size_t cursor = kMagic.size();
+  const auto payload = read_number<std::uint64_t>(file, cursor);
+  const auto sum = read_number<std::uint64_t>(file, cursor);
+  const std::size_t present = file.size() - cursor;
+  if (payload != present)
+    throw InputError("checkpoint '" + path.string() + "' is damaged: its header announces " + std::to_string(payload) +
+                     " bytes of state, the file holds " + std::to_string(present) +
+                     (present < payload ? " (truncated)." : " (bytes appended)."));
+  if (checksum(file.data() + cursor, present) != sum)
+    throw InputError("checkpoint '" + path.string() +
+                     "' is damaged: its checksum does not match its contents (a changed byte); it cannot be "
+                     "restarted from.");
+  a.data_.assign(file.begin() + static_cast<std::ptrdiff_t>(cursor), file.end());
+  a.cursor_ = 0;
   return a;
 }
 
@@ -40,7 +88,9 @@ void StateArchive::write(const std::filesystem::path& path) const {
   io::AtomicFile file(path);
   {
     std::ofstream out(file.temporary(), std::ios::binary | std::ios::trunc);
+    const std::uint64_t header[2] = {static_cast<std::uint64_t>(data_.size()), checksum(data_.data(), data_.size())};
     out.write(kMagic.data(), static_cast<std::streamsize>(kMagic.size()));
+    out.write(reinterpret_cast<const char*>(header), sizeof(header));
     out.write(data_.data(), static_cast<std::streamsize>(data_.size()));
     out.close();
     if (!out) throw RunError("cannot write the checkpoint '" + file.temporary().string() + "'");
@@ -62,7 +112,11 @@ std::size_t StateArchive::peek_size(std::string_view name) const {
                      "' where this scenario expects '" + full +
                      "': it was written by a different scenario or version.");
   cursor += length;
-  return read_number<std::uint64_t>(data_, cursor);
+  const auto count = read_number<std::uint64_t>(data_, cursor);
+  if (count > data_.size() - cursor)
+    throw InputError("checkpoint '" + source_ + "': record '" + full + "' announces " + std::to_string(count) +
+                     " bytes, more than the " + std::to_string(data_.size() - cursor) + " left in the file.");
+  return count;
 }
 
 void StateArchive::bytes(std::string_view name, void* data, std::size_t size) {

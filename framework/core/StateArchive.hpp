@@ -9,10 +9,13 @@
 // here: standard layout and trivially destructible, as Eigen's fixed-size
 // types are, though std::is_trivially_copyable refuses them.)
 //
-// Format: the line "oobleck checkpoint 1\n", then per record
+// Format: the line "oobleck checkpoint 2\n", uint64 payload byte count,
+// uint64 checksum of the payload, then the payload, per record
 //   uint32 name length, name, uint64 byte count, bytes.
-// Loading checks each record's name and size against what the code expects
-// and names the first mismatch.
+// Reading refuses another format, a payload of another length (truncated or
+// with bytes appended) and a checksum mismatch (a damaged byte); loading
+// checks each record's name and size against what the code expects and
+// names the first mismatch.
 #include <cstdint>
 #include <filesystem>
 #include <string>

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #if defined(_OPENMP)
 #include <omp.h>
 #endif
@@ -108,6 +109,46 @@ TEST_CASE("a checkpoint of another scenario is refused before any step", "[resta
       test::run_oobleck("run " + test::scenario("quickstart.yaml").string() + " --restart " + garbage.string());
   CHECK(bad.status == 2);
   CHECK(bad.output.find("is not an oobleck checkpoint") != std::string::npos);
+}
+
+TEST_CASE("a damaged checkpoint is refused naming the file, never restarted from", "[restart]") {
+  // Every byte of the file is covered: the header's length, the checksum of
+  // the state (a changed byte anywhere), truncation and appended bytes.
+  const auto checkpoint = test::scratch_dir() / "damaged_source.checkpoint";
+  {
+    Run run = test::make_run("quickstart.yaml", kShort);
+    for (int s = 0; s < 5; ++s) run.step();
+    run.save_checkpoint(checkpoint);
+  }
+  std::ifstream in(checkpoint, std::ios::binary);
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  REQUIRE(good.size() > 1000);
+  const std::size_t header = std::string("oobleck checkpoint 2\n").size();
+  struct Damage {
+    const char* what;
+    std::string bytes;
+    const char* expected;
+  };
+  std::vector<Damage> damages;
+  for (const std::size_t at : {header + 3, header + 12, header + 30, good.size() / 3, good.size() / 2, good.size() - 1}) {
+    std::string flipped = good;
+    flipped[at] = static_cast<char>(flipped[at] ^ 0x10);
+    damages.push_back({"a changed byte", flipped, "damaged"});
+  }
+  damages.push_back({"truncated", good.substr(0, good.size() - 100), "truncated"});
+  damages.push_back({"bytes appended", good + "trailing garbage", "appended"});
+  std::string former = good;
+  former[header - 2] = '1';
+  damages.push_back({"another format", former, "another format"});
+  int index = 0;
+  for (const auto& d : damages) {
+    const auto file = test::write_file("damaged/" + std::to_string(index++) + ".checkpoint", d.bytes);
+    const auto r = test::run_oobleck("run " + test::scenario("quickstart.yaml").string() + " --out " +
+                                     (test::scratch_dir() / "damaged_out").string() + " --restart " + file.string());
+    INFO(d.what << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::Contains(file.string()) && Catch::Contains(d.expected));
+  }
 }
 
 TEST_CASE("SIGTERM leaves a checkpoint and whole output, and the run goes on from it", "[restart][cli]") {

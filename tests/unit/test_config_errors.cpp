@@ -2,6 +2,9 @@
 // paragraph naming the key (or file), the value and what is allowed.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+#include <filesystem>
+
 #include "tests/support/TestSupport.hpp"
 
 using namespace oobleck;
@@ -150,4 +153,45 @@ TEST_CASE("a valid scenario checks with exit status 0 and prints units and pipel
   CHECK(r.status == 0);
   CHECK_THAT(r.output, Catch::Contains("units:") && Catch::Contains("viscosity") &&
                            Catch::Contains("fluid_collide: fluid_lbm") && Catch::Contains("fluid_stream: fluid_lbm"));
+}
+
+TEST_CASE("a run name that is not a plain file name is refused before anything is written", "[config][cli]") {
+  // A name names the run's files inside --out: a path, an empty name or a
+  // control character would write elsewhere or fail late.
+  const std::vector<std::pair<std::string, std::string>> names{
+      {"../ESCAPED", "'../ESCAPED'"}, {"/tmp/ESCAPED", "'/tmp/ESCAPED'"}, {"\"\"", "''"},
+      {"\"a\\nb\"", "is not a plain file name"}, {"a/b", "'a/b'"}, {".hidden", "'.hidden'"},
+      {std::string(300, 'x'), "at most 200"}};
+  int index = 0;
+  for (const auto& [name, fragment] : names) {
+    const auto dir = test::write_file("config_errors/name/" + std::to_string(index) + "/bad.yaml",
+                                      "name: " + name + "\n" + std::string(kValid))
+                         .parent_path();
+    const auto out = dir / "out";
+    const auto r = test::run_oobleck("run " + (dir / "bad.yaml").string() + " --out " + out.string());
+    INFO(name << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::Contains("name") && Catch::Contains(fragment));
+    CHECK_FALSE(std::filesystem::exists(dir / "ESCAPED.h5"));
+    CHECK_FALSE(std::filesystem::exists("/tmp/ESCAPED.h5"));
+    CHECK((!std::filesystem::exists(out) || std::filesystem::is_empty(out)));
+    ++index;
+  }
+}
+
+TEST_CASE("a scenario path that is not a regular file is refused at once", "[config][cli]") {
+  // A FIFO would block the reader forever, /dev/zero fill memory.
+  auto r = test::run_oobleck("check /dev/zero");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains("/dev/zero") && Catch::Contains("not a regular file"));
+  const auto dir = test::write_file("config_errors/fifo/placeholder", "").parent_path();
+  const auto fifo = dir / "scenario.yaml";
+  std::filesystem::remove(fifo);
+  REQUIRE(std::system(("mkfifo " + fifo.string()).c_str()) == 0);
+  r = test::run_oobleck("check " + fifo.string());
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains("not a regular file"));
+  r = test::run_oobleck("check " + dir.string());
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains("not a regular file"));
 }

@@ -135,8 +135,8 @@ int bench_contacts(const ContactsBenchOptions& o) {
       "lubrication + repulsion (d_c = %.3f) + critical load + Luding friction; %d steps after %d of warm-up\n",
       kShearRate, kLayer, o.steps, 2 * o.steps);
   std::printf("%s\n", machine_line().c_str());
-  std::printf("%-10s %-10s %8s %10s %12s %12s %9s %14s %14s %12s %12s %10s\n", "sigma/s0", "strategy", "bodies",
-              "pairs", "frictional", "substeps", "CG iter.", "pairs/s", "body-subst/s", "ms/substep", "ms/step",
+  std::printf("%-10s %-10s %8s %10s %12s %12s %8s %9s %14s %14s %12s %12s %10s\n", "sigma/s0", "strategy", "bodies",
+              "pairs", "frictional", "substeps", "retaken", "CG iter.", "pairs/s", "body-subst/s", "ms/substep", "ms/step",
               "overlaps");
   for (double ratio : {1.0, 10.0, 100.0})
     for (const char* strategy : {"implicit", "pairwise", "explicit"}) {
@@ -145,13 +145,15 @@ int bench_contacts(const ContactsBenchOptions& o) {
       const Cost before = costs(run);
       const long substeps_before = before.pair_calls;
       const auto& stats = run.simulation().contact_store().stats;
-      const long solves_before = stats.interval_solves, iterations_before = stats.interval_iterations;
+      const long solves_before = stats.interval_solves, iterations_before = stats.interval_iterations,
+                 rejected_before = stats.interval_rejected;
       for (int s = 0; s < o.steps; ++s) run.step();
       const Cost after = costs(run);
       const double iterations = stats.interval_solves > solves_before
                                     ? static_cast<double>(stats.interval_iterations - iterations_before) /
                                           static_cast<double>(stats.interval_solves - solves_before)
                                     : 0.0;
+      const double rejected = static_cast<double>(stats.interval_rejected - rejected_before) / o.steps;
       const long substeps = after.pair_calls - substeps_before;
       const double seconds =
           (after.pair_seconds - before.pair_seconds) + (after.neighbour_seconds - before.neighbour_seconds);
@@ -159,8 +161,8 @@ int bench_contacts(const ContactsBenchOptions& o) {
       const double pairs = static_cast<double>(store.size());
       const long frictional = std::count(store.frictional.begin(), store.frictional.end(), std::uint8_t{1});
       const double bodies = static_cast<double>(run.simulation().bodies().size());
-      std::printf("%-10.0f %-10s %8.0f %10.0f %12ld %12.1f %9.1f %14.3e %14.3e %12.3f %12.3f %10ld\n", ratio,
-                  strategy, bodies, pairs, frictional, static_cast<double>(substeps) / o.steps, iterations,
+      std::printf("%-10.0f %-10s %8.0f %10.0f %12ld %12.1f %8.1f %9.1f %14.3e %14.3e %12.3f %12.3f %10ld\n", ratio,
+                  strategy, bodies, pairs, frictional, static_cast<double>(substeps) / o.steps, rejected, iterations,
                   pairs * static_cast<double>(substeps) / seconds, bodies * static_cast<double>(substeps) / seconds,
                   1e3 * seconds / static_cast<double>(substeps), 1e3 * seconds / o.steps, store.stats.overlaps);
     }

@@ -26,22 +26,11 @@ Eigen::Matrix3d coefficient_matrix(const ImplicitNetwork::Link& l) {
          (l.normal_coefficient - l.tangential_coefficient) * l.normal * l.normal.transpose();
 }
 
-/// sum over bodies of a_b . b_b + c_b . d_b, in blocks summed in order.
-double dot(Vectors a, Vectors b, Vectors c, Vectors d, std::vector<double>& partial) {
-  const auto n = static_cast<std::ptrdiff_t>(a.size());
-  const std::ptrdiff_t blocks = (n + kBlock - 1) / kBlock;
-  partial.assign(static_cast<std::size_t>(blocks), 0.0);
-#pragma omp parallel for schedule(static) if (n > 4 * kBlock)
-  for (std::ptrdiff_t k = 0; k < blocks; ++k) {
-    double s = 0.0;
-    for (std::ptrdiff_t i = k * kBlock; i < std::min(n, (k + 1) * kBlock); ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      s += a[u].dot(b[u]) + c[u].dot(d[u]);
-    }
-    partial[static_cast<std::size_t>(k)] = s;
-  }
+/// Sum of per-block partial sums, in block order (the same on every thread
+/// and for every thread count).
+double ordered_sum(const std::vector<double>& partial) {
   double sum = 0.0;
-  for (const double s : partial) sum += s;
+  for (const double v : partial) sum += v;
   return sum;
 }
 
@@ -75,12 +64,14 @@ void ImplicitNetwork::pair_forces(Vectors x_linear, Vectors x_angular) {
 
 void ImplicitNetwork::apply(const bodies::Bodies& b, const ContactStore& store, double dt, Vectors x_linear,
                             Vectors x_angular) {
+  pair_forces(x_linear, x_angular);
   const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
-#pragma omp parallel
-  {
-    pair_forces(x_linear, x_angular);
+  const std::ptrdiff_t blocks = (bodies_count + kBlock - 1) / kBlock;
+  // y = (M + dt J^T C J) x body by body, and each block's x . y
 #pragma omp for schedule(static)
-    for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+  for (std::ptrdiff_t block = 0; block < blocks; ++block) {
+    double xy = 0.0;
+    for (std::ptrdiff_t body = block * kBlock; body < std::min(bodies_count, (block + 1) * kBlock); ++body) {
       const auto bb = static_cast<std::size_t>(body);
       if (b.prescribed[bb]) {
         y_linear_[bb] = x_linear[bb];
@@ -104,13 +95,15 @@ void ImplicitNetwork::apply(const bodies::Bodies& b, const ContactStore& store, 
         }
       y_linear_[bb] = b.mass[bb] * x_linear[bb] - dt * force;
       y_angular_[bb] = inertia_[bb] * x_angular[bb] - dt * torque;
+      xy += x_linear[bb].dot(y_linear_[bb]) + x_angular[bb].dot(y_angular_[bb]);
     }
+    partial_[static_cast<std::size_t>(block)] = xy;
   }
 }
 
 void ImplicitNetwork::factor_blocks(const bodies::Bodies& b, const ContactStore& store, double dt) {
   const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
     const auto bb = static_cast<std::size_t>(body);
     const Eigen::Matrix3d R = b.orientation[bb].toRotationMatrix();
@@ -142,50 +135,76 @@ ImplicitNetwork::Result ImplicitNetwork::solve(const bodies::Bodies& b, const Co
                                                Vectors rhs_linear, Vectors rhs_angular, double tolerance,
                                                int max_iterations) {
   const auto n = static_cast<std::ptrdiff_t>(b.size());
-  std::vector<double>& partial = partial_;
-  factor_blocks(b, store, dt);
-  // x = 0, r = b, z = P r, p = z
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const auto u = static_cast<std::size_t>(k);
-    const bool free = !b.prescribed[u];
-    dv_linear_[u].setZero();
-    dv_angular_[u].setZero();
-    r_linear_[u] = free ? rhs_linear[u] : Eigen::Vector3d::Zero();
-    r_angular_[u] = free ? rhs_angular[u] : Eigen::Vector3d::Zero();
-    z_linear_[u] = p_linear_[u] = block_linear_[u] * r_linear_[u];
-    z_angular_[u] = p_angular_[u] = block_angular_[u] * r_angular_[u];
-  }
-  double rz = dot(r_linear_, z_linear_, r_angular_, z_angular_, partial);
-  const double goal = tolerance * tolerance * rz;
+  const std::ptrdiff_t blocks = (n + kBlock - 1) / kBlock;
+  partial_.resize(static_cast<std::size_t>(blocks));
   Result result;
-  if (!(rz > 0.0)) return result;
-  while (result.iterations < max_iterations) {
-    ++result.iterations;
-    apply(b, store, dt, p_linear_, p_angular_);
-    const double alpha = rz / dot(p_linear_, y_linear_, p_angular_, y_angular_, partial);
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
-      const auto u = static_cast<std::size_t>(k);
-      dv_linear_[u] += alpha * p_linear_[u];
-      dv_angular_[u] += alpha * p_angular_[u];
-      r_linear_[u] -= alpha * y_linear_[u];
-      r_angular_[u] -= alpha * y_angular_[u];
-      z_linear_[u] = block_linear_[u] * r_linear_[u];
-      z_angular_[u] = block_angular_[u] * r_angular_[u];
+  // One team for the whole solve: every loop is shared out in it, the
+  // scalars (alpha, beta, the residual) are summed from per-block parts in
+  // block order by every thread alike, and a barrier ends each loop.
+#pragma omp parallel
+  {
+    factor_blocks(b, store, dt);
+    // x = 0, r = b, z = P r, p = z, and each block's r . z
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t block = 0; block < blocks; ++block) {
+      double rz = 0.0;
+      for (std::ptrdiff_t k = block * kBlock; k < std::min(n, (block + 1) * kBlock); ++k) {
+        const auto u = static_cast<std::size_t>(k);
+        const bool free = !b.prescribed[u];
+        dv_linear_[u].setZero();
+        dv_angular_[u].setZero();
+        r_linear_[u] = free ? rhs_linear[u] : Eigen::Vector3d::Zero();
+        r_angular_[u] = free ? rhs_angular[u] : Eigen::Vector3d::Zero();
+        z_linear_[u] = p_linear_[u] = block_linear_[u] * r_linear_[u];
+        z_angular_[u] = p_angular_[u] = block_angular_[u] * r_angular_[u];
+        rz += r_linear_[u].dot(z_linear_[u]) + r_angular_[u].dot(z_angular_[u]);
+      }
+      partial_[static_cast<std::size_t>(block)] = rz;
     }
-    const double rz_next = dot(r_linear_, z_linear_, r_angular_, z_angular_, partial);
-    if (rz_next <= goal) return result;
-    const double beta = rz_next / rz;
-    rz = rz_next;
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
-      const auto u = static_cast<std::size_t>(k);
-      p_linear_[u] = z_linear_[u] + beta * p_linear_[u];
-      p_angular_[u] = z_angular_[u] + beta * p_angular_[u];
+    double rz = ordered_sum(partial_);
+    const double goal = tolerance * tolerance * rz;
+    int iterations = 0;
+    bool converged = !(rz > 0.0);
+    while (!converged && iterations < max_iterations) {
+      ++iterations;
+      apply(b, store, dt, p_linear_, p_angular_);  // its first loop's barrier: rz read by all before partial_ changes
+      const double alpha = rz / ordered_sum(partial_);
+#pragma omp barrier  // alpha read by all before partial_ changes
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t block = 0; block < blocks; ++block) {
+        double next = 0.0;
+        for (std::ptrdiff_t k = block * kBlock; k < std::min(n, (block + 1) * kBlock); ++k) {
+          const auto u = static_cast<std::size_t>(k);
+          dv_linear_[u] += alpha * p_linear_[u];
+          dv_angular_[u] += alpha * p_angular_[u];
+          r_linear_[u] -= alpha * y_linear_[u];
+          r_angular_[u] -= alpha * y_angular_[u];
+          z_linear_[u] = block_linear_[u] * r_linear_[u];
+          z_angular_[u] = block_angular_[u] * r_angular_[u];
+          next += r_linear_[u].dot(z_linear_[u]) + r_angular_[u].dot(z_angular_[u]);
+        }
+        partial_[static_cast<std::size_t>(block)] = next;
+      }
+      const double rz_next = ordered_sum(partial_);
+      if (rz_next <= goal) {
+        converged = true;
+        break;
+      }
+      const double beta = rz_next / rz;
+      rz = rz_next;
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t k = 0; k < n; ++k) {
+        const auto u = static_cast<std::size_t>(k);
+        p_linear_[u] = z_linear_[u] + beta * p_linear_[u];
+        p_angular_[u] = z_angular_[u] + beta * p_angular_[u];
+      }
+    }
+#pragma omp single
+    {
+      result.iterations = iterations;
+      result.converged = converged;
     }
   }
-  result.converged = false;
   return result;
 }
 

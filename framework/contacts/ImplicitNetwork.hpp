@@ -88,6 +88,7 @@ class ImplicitNetwork {
   std::vector<Eigen::Vector3d> dv_linear_, dv_angular_, r_linear_, r_angular_, z_linear_, z_angular_,
       p_linear_, p_angular_, y_linear_, y_angular_;
   std::vector<double> partial_;  // per block of bodies, for the dot products
+
 };
 
 }  // namespace oobleck::contacts

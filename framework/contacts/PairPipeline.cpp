@@ -40,7 +40,7 @@ const Schema& PairPipeline::schema() {
         .fallback("explicit");
     s.real("tolerance", dim::none,
            "implicit: relative residual at which the conjugate-gradient solve of the network stops")
-        .fallback("1e-8")
+        .fallback("1e-6")
         .above(0)
         .below(1);
     s.integer("max_iterations", "implicit: most conjugate-gradient iterations per sub-step; a solve that needs "
@@ -417,6 +417,10 @@ void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::pt
       normal_force_[p] = batch.normal_force[k];
       friction_force_[p] = batch.friction_normal_force[k];
       normal_stiffness_[p] = slots.normal && slots.normal->linearized() ? slots.normal->stiffness(s) : 0.0;
+      // The normal load at h_0 - dt u_0: F(X_0 + dt V_0), so that the solve's
+      // response to dV gives the load at h_0 - dt u_1 (as the spring's trial does).
+      const double increment = std::max(-normal_force_[p], dt * normal_stiffness_[p] * s.approach_speed());
+      store.load[p].force -= increment * s.normal;
       PairResponse r;
       if (slots.lubrication && slots.lubrication->linearized()) r = slots.lubrication->response(s);
       r.normal += dt * normal_stiffness_[p];

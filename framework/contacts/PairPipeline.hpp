@@ -125,7 +125,7 @@ class PairPipeline final : public Module {
   std::vector<Eigen::Vector3d> predicted_angular_;  // per body: omega at the sub-step's end
   std::vector<PairHistory> history_before_;          // per pair, for a sub-step taken again
   bool implicit_ = false;
-  double tolerance_ = 1e-8;
+  double tolerance_ = 1e-6;
   int max_iterations_ = 500;
   double range_ = 0.0;
   bool adaptive_ = true, fail_on_overlap_ = true, capped_ = false;

@@ -2,8 +2,10 @@
 // framework/contacts/ImplicitNetwork.hpp) against the explicit one and the
 // laws themselves: the equilibrium gap of a pressed pair (the paper's eq. 1
 // balanced by the push), the lubricated squeeze (Jeffrey & Onishi 1984, the
-// explicit strategy at fine sub-steps as reference), action equals reaction
-// and the conservation of momentum, and the refusal of bad settings.
+// explicit strategy at fine sub-steps as reference), Luding's (2008) stick
+// and slip bounds, action equals reaction and the conservation of momentum,
+// a pair held at 10^4 F_CL with one sub-step per fluid step, and the refusal
+// of bad settings.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -19,7 +21,8 @@ namespace {
 
 /// A fixed sphere at x = 20 and a free one (a = 4, density 2) at
 /// 28 + gap0, pushed towards it by `push`, Stokes drag for damping.
-std::string pressed_pair(double gap0, double push, const std::string& contacts, const std::string& extra = "") {
+std::string pressed_pair(double gap0, double push, const std::string& contacts, const std::string& extra = "",
+                         const std::string& smallest_gap = "0.01") {
   return "units: {tau: 1.0}\n"
          "domain: {cells: [48, 24, 24]}\n"
          "run: {steps: 1}\n"
@@ -38,8 +41,8 @@ std::string pressed_pair(double gap0, double push, const std::string& contacts, 
          test::num(28.0 + gap0) +
          ", 12, 12]}]\n"
          "  coupling_stokes_drag: {}\n"
-         "  repulsion: {c0: 1.0e-3}\n" +
-         extra;
+         "  repulsion: {c0: 1.0e-3, smallest_gap_relative: " +
+         smallest_gap + "}\n" + extra;
 }
 
 double gap_of(const Run& run) {
@@ -63,6 +66,31 @@ TEST_CASE("implicit contacts settle a pressed pair at the explicit strategy's ga
   CHECK(implicit_run.simulation().contact_store().stats.overlaps == 0);
 }
 
+TEST_CASE("implicit contacts hold a pair pressed at 10^4 F_CL with one sub-step per fluid step",
+          "[physics][contacts][implicit]") {
+  // F_CL = 0.01, push 100 from a gap of 2e-5 dx, inside the layer: it
+  // (smallest_gap 1e-4 d_c, so that it can hold 100) balances the push at
+  // d ~ c0 / push = 1e-5 dx, where its spring constant c0 / d^2 = 1e7 asks
+  // an explicit step for dt < 2 sqrt(m_red / k) = 0.015: here dt = 1.
+  // (From a gap of 0.05 the sphere arrives at 0.02 dx per step, faster than
+  // the layer, which can take up 9e-3 of energy, can stop: ½ m u^2 = 0.12.)
+  Run run = test::make_run_text(pressed_pair(2e-5, 100.0, "integration: implicit, adaptive: false",
+                                             "  lubrication: {}\n"
+                                             "  critical_load: {force: 0.01}\n"
+                                             "  friction_luding: {mu: 0.5, stiffness: 0.01}\n",
+                                             "1.0e-4"));
+  for (int s = 0; s < 1500; ++s) run.step();
+  const double gap = gap_of(run);
+  // F_rep(d) = c0 (d - d_c)^2 / (d d_c^2) with c0 = 1e-3, d_c = 0.004
+  const double c0 = 1e-3, dc = 0.004;
+  const double force = c0 * (gap - dc) * (gap - dc) / (gap * dc * dc);
+  INFO("gap " << gap);
+  CHECK(gap > 0.0);
+  CHECK(force == Approx(100.0).epsilon(1e-6));
+  CHECK(run.simulation().clock().substeps == 1);
+  CHECK(run.simulation().contact_store().stats.overlaps == 0);
+}
+
 TEST_CASE("implicit contacts follow the explicit lubricated squeeze within 1 %", "[physics][contacts][implicit]") {
   // A sphere pushed through the lubrication range towards a fixed one:
   // the lubrication force along the way, sampled as the gap closes from 0.5
@@ -80,6 +108,50 @@ TEST_CASE("implicit contacts follow the explicit lubricated squeeze within 1 %",
     INFO("gap " << gap << ": explicit " << expected << ", implicit " << got);
     CHECK(got == Approx(expected).epsilon(0.01));
   }
+}
+
+TEST_CASE("implicit contacts keep Luding's stick and slip bounds", "[physics][contacts][implicit]") {
+  // Two spheres at a fixed gap inside the layer (F_rep = c0 / (2 d_c) = 0.125),
+  // one sliding past the other at 1e-4 per step: the spring sticks at
+  // F = -k_t xi while k_t |xi| <= mu_s F_n, then slides at mu_k F_n, never
+  // stretching beyond mu_s F_n / k_t, with F_n = F_rep - F_CL (to round-off).
+  const double mu = 0.4, kt = 5.0, critical = 0.05;
+  Run run = test::make_run_text(
+      "units: {tau: 1.0}\n"
+      "domain: {cells: [48, 24, 24]}\n"
+      "run: {steps: 1}\n"
+      "contacts: {integration: implicit}\n"
+      "modules:\n"
+      "  shape_clumps:\n"
+      "    placement: list\n"
+      "    radius: 4\n"
+      "    bodies: [{position: [20, 12, 12], prescribed: true},\n"
+      "             {position: [28.002, 12, 12], velocity: [0, 1.0e-4, 0], prescribed: true}]\n"
+      "  repulsion: {c0: 1.0e-3}\n"
+      "  critical_load: {force: " +
+      test::num(critical) + "}\n  friction_luding: {mu: " + test::num(mu) + ", stiffness: " + test::num(kt) + "}\n");
+  const auto& store = run.simulation().contact_store();
+  bool stuck = false, slid = false;
+  for (int s = 0; s < 200; ++s) {
+    run.step();
+    REQUIRE(store.frictional[0] == 1);
+    // the gate's normal force: the layer at the sub-step's starting gap
+    const double d = store.gap[0], c0 = 1e-3, dc = 0.004;
+    const double friction_normal = c0 * (d - dc) * (d - dc) / (d * dc * dc) - critical;
+    const double spring = store.history[0].spring.norm(), force = store.force_friction[0].norm();
+    INFO("step " << s << ": F_n " << friction_normal << ", friction " << force << ", k_t |xi| " << kt * spring);
+    CHECK(kt * spring <= mu * friction_normal * (1 + 1e-12));
+    CHECK((store.force_friction[0] + kt * store.history[0].spring).norm() <= 1e-12 * force);
+    if (force < mu * friction_normal * (1 - 1e-12)) {
+      stuck = true;
+      CHECK(!slid);  // once sliding at constant speed it keeps sliding
+    } else {
+      slid = true;
+      CHECK(force == Approx(mu * friction_normal).epsilon(1e-12));
+    }
+  }
+  CHECK(stuck);
+  CHECK(slid);
 }
 
 TEST_CASE("implicit contacts: action equals reaction and momentum is conserved", "[physics][contacts][implicit]") {

@@ -21,6 +21,9 @@ exit status: 0 success, 1 the run failed, 2 bad input, 128 + N stopped by signal
 
 namespace {
 
+/// Most threads a run may ask for.
+constexpr int kMostThreads = 1024;
+
 int to_int(const std::string& option, const std::string& text) {
   int v = 0;
   const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -71,8 +74,12 @@ CommandLine parse_command_line(int argc, char** argv) {
       cl.restart = value();
     else if (a == "--threads" && cl.command == "bench")
       cl.bench_threads = to_ints(a, value());
-    else if (a == "--threads")
+    else if (a == "--threads") {
       cl.threads = to_int(a, value());
+      if (*cl.threads > kMostThreads)
+        throw InputError("option --threads = " + std::to_string(*cl.threads) + ": at most " +
+                         std::to_string(kMostThreads) + " threads (each needs its own scratch and stack).");
+    }
     else if (a == "--size")
       cl.sizes = to_ints(a, value());
     else if (a == "--stencil")

@@ -53,24 +53,29 @@ void progress_line(const Run& run, double elapsed) {
                sim.units().label(dim::time), strain, rate, mlups, (total - step) / std::max(rate, 1e-9));
 }
 
-/// Set by SIGINT or SIGTERM: the run stops after the step in progress.
+/// Set by SIGINT, SIGTERM or SIGHUP: the run stops after the step in progress.
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void request_stop(int signal) { stop_signal = signal; }
 
 int run(const CommandLine& cl) {
+  // Before anything else, so that a signal during the set-up stops the run
+  // cleanly too (it then takes no step).
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, request_stop);
 #if defined(_OPENMP)
   if (cl.threads) omp_set_num_threads(*cl.threads);
 #endif
   Run run(Scenario::from_file(scenario_path(cl), cl.overrides));
   if (cl.out) run.set_output_directory(*cl.out);
   io::prepare_output_directory(run.output_directory());
+  io::lock_output_directory(run.output_directory());
   run.enable_checkpoints();
   if (cl.restart) run.restore_checkpoint(*cl.restart);
   std::cout << run.describe();
   if (cl.restart) spdlog::info("continuing from {} at step {}", *cl.restart, run.simulation().clock().step);
   warn_about_groups(run);
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  if (stop_signal != 0)
+    spdlog::warn("signal {} arrived during the set-up, before the first step: stopping without stepping",
+                 static_cast<int>(stop_signal));
   try {
     run.execute(progress_line, &stop_signal);
   } catch (const RunError& e) {

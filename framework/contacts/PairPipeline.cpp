@@ -9,6 +9,7 @@
 #include "framework/core/Error.hpp"
 #include "framework/core/Schema.hpp"
 #include "framework/core/Simulation.hpp"
+#include "framework/core/StateArchive.hpp"
 #include "framework/core/Threads.hpp"
 
 namespace oobleck::contacts {
@@ -72,6 +73,12 @@ Eigen::Vector3d relative_velocity(const bodies::Bodies& b, std::size_t si, std::
 }  // namespace
 
 std::span<const Phase> PairPipeline::phases() const { return kPhases; }
+
+void PairPipeline::archive(StateArchive& archive) {
+  list_->archive(archive);
+  // the implicit plan's accelerations use the last sub-step's contact loads
+  if (implicit_) archive.vector("last_contact_force", force_);
+}
 
 void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
   const PairSlots& slots = sim.pair_slots();

@@ -55,7 +55,7 @@ class PairPipeline final : public Module {
   void run(Phase phase, Simulation& sim) override;
   Access access() const override { return {{"bodies.pose"}, {"bodies.contact_load"}}; }
   std::string describe(Phase phase) const override;
-  void archive(StateArchive& archive) override { list_->archive(archive); }
+  void archive(StateArchive& archive) override;
 
  private:
   static constexpr std::size_t kBatch = 64;

@@ -169,7 +169,11 @@ Quantity parse_quantity(std::string_view text) {
   if (!std::isfinite(value)) throw std::invalid_argument("'" + std::string(s) + "' is not finite");
   if (rest.empty()) return {value, dim::none, false};
   const Unit u = parse_unit(rest);
-  return {value * u.scale, u.dimension, true};
+  const double si = value * u.scale;
+  if (!std::isfinite(si) || (si == 0.0 && value != 0.0))
+    throw std::invalid_argument("'" + std::string(s) + "' is " + (si == 0.0 ? "too small" : "too large") +
+                                " for a double once in SI units");
+  return {si, u.dimension, true};
 }
 
 }  // namespace oobleck

@@ -82,6 +82,25 @@ double run_length(const ConfigNode& run, const Domain& domain) {
 
 long whole_steps(double length) { return static_cast<long>(std::ceil(length - 1e-9)); }
 
+/// How far past units.mach_limit a lattice run is refused rather than warned about.
+constexpr double kMachRefusal = 5.0;
+
+/// Most fluid steps a run may take: past it a length is a typo or an overflow
+/// (1e10 steps is four months at a thousand steps a second).
+constexpr double kLongestRun = 1e10;
+
+/// The run's fluid steps, refused naming the key when past kLongestRun.
+long checked_steps(const ConfigNode& run, double length) {
+  if (!(length <= kLongestRun)) {
+    const char* key = run.given("steps") ? "steps" : run.given("time") ? "time" : "strain";
+    std::ostringstream m;
+    m << "asks for " << length << " fluid steps, more than the " << kLongestRun
+      << " a run may take; give a shorter run, or run.max_steps to Stokes-rescale a slow shear.";
+    run.fail(key, m.str());
+  }
+  return whole_steps(length);
+}
+
 /// Configure order: a module that writes what another reads is configured
 /// first (it may create that state); cycles fall back to name order.
 std::vector<std::string> configure_order(const std::vector<std::pair<std::string, Access>>& modules) {
@@ -164,7 +183,7 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
   Simulation& sim = *sim_;
 
   const ConfigNode run = top.block("run");
-  sim.clock().total_steps = whole_steps(run_length(run, sim.domain()));
+  sim.clock().total_steps = checked_steps(run, run_length(run, sim.domain()));
   if (sim.units().stokes_rescaled())
     sim.units().report("stokes_scale", sim.units().stokes_scale(), std::nullopt,
                        "Stokes rescaling: the physical run needs " + std::to_string(whole_steps(steps_physical)) +
@@ -210,6 +229,16 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
     }
     accesses.emplace_back(name, built.back()->access());
   }
+  // State that one module alone may set: two would act on it twice.
+  for (const char* resource : {"bodies.fluid_load", "lattice.populations"}) {
+    std::vector<std::string> writers;
+    for (const auto& [name, access] : accesses)
+      if (std::find(access.writes.begin(), access.writes.end(), resource) != access.writes.end())
+        writers.push_back(name);
+    if (writers.size() > 1)
+      throw InputError(source->file + ": modules." + writers[0] + " and modules." + writers[1] + " both set " +
+                       resource + "; a scenario has one module for it (remove one of them).");
+  }
   resolved_ = YAML::Clone(top.resolved());
   for (const std::string& name : configure_order(accesses)) {
     auto it = std::find_if(built.begin(), built.end(), [&](const auto& m) { return m->name() == name; });
@@ -223,6 +252,16 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
     pipeline->configure(top.block("contacts"), sim);
     built.push_back(std::move(pipeline));
   }
+  // A lattice flow far past the speed of sound is no flow at all: refuse it.
+  if (sim.has_lattice())
+    for (const auto& g : sim.units().groups())
+      if (g.name.starts_with("Mach") && g.limit && !(g.value <= kMachRefusal * *g.limit)) {
+        std::ostringstream m;
+        m << source->file << ": " << g.name << " = " << g.value << " (" << g.meaning << ") is more than "
+          << kMachRefusal << " times units.mach_limit = " << *g.limit
+          << ": the lattice cannot carry that flow. Lower the shear rate or the driving force, or refine units.dx.";
+        throw InputError(m.str());
+      }
   scheduler_ = std::make_unique<Scheduler>(std::move(built));
   scheduler_->run_phase(Phase::observe, sim);  // the state at t = 0
   if (!sim.timeseries().empty()) scheduler_->declare_timings(sim.timeseries());

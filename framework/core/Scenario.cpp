@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "framework/core/Error.hpp"
@@ -9,11 +10,34 @@
 namespace oobleck {
 namespace {
 
+/// Refuses, anywhere in the tree, a key that is not a plain scalar (YAML's
+/// "? [a, b]: 1") and a key given twice in one block (YAML keeps both and
+/// reads the first).
+void check_keys(const YAML::Node& node, const std::string& path, const std::string& label) {
+  if (node.IsSequence())
+    for (std::size_t k = 0; k < node.size(); ++k) check_keys(node[k], path + "[" + std::to_string(k) + "]", label);
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& entry : node) {
+    const YAML::Mark mark = entry.first.Mark();
+    const std::string where = label + ":" + std::to_string(mark.line + 1) + ": ";
+    if (!entry.first.IsScalar())
+      throw InputError(where + "a key in " + (path.empty() ? "the top level" : "'" + path + "'") +
+                       " is not a plain name (a list or block used as a key); write 'name: value'.");
+    const std::string key = entry.first.Scalar();
+    const std::string full = path.empty() ? key : path + "." + key;
+    if (!seen.insert(key).second)
+      throw InputError(where + "'" + full + "' is given twice; give each key once.");
+    check_keys(entry.second, full, label);
+  }
+}
+
 YAML::Node parse(const std::string& text, const std::string& label) {
   try {
     YAML::Node root = YAML::Load(text);
     if (!root || root.IsNull()) return YAML::Node(YAML::NodeType::Map);
     if (!root.IsMap()) throw InputError(label + ": a scenario must be a block of 'key: value' lines at the top level.");
+    check_keys(root, "", label);
     return root;
   } catch (const YAML::Exception& e) {
     throw InputError(label + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +

@@ -1,5 +1,12 @@
 #include "framework/io/RunOutput.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <cmath>
 #include <fstream>
 
@@ -362,6 +369,20 @@ void prepare_output_directory(const std::filesystem::path& directory) {
     throw InputError("output directory '" + directory.string() +
                      "' is not writable. Choose another with --out DIR or output.directory.");
   std::filesystem::remove(probe, ec);
+}
+
+void lock_output_directory(const std::filesystem::path& directory) {
+  const auto lock = directory / ".oobleck.lock";
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw InputError("output directory '" + directory.string() + "': cannot open its lock file '" + lock.string() +
+                     "': " + std::strerror(errno) + ".");
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    throw InputError("output directory '" + directory.string() + "' is in use by another oobleck run (it holds '" +
+                     lock.string() + "'); give this run another --out, or wait for that one to end.");
+  }
+  // The descriptor stays open, and the lock held, until the process ends.
 }
 
 RunFiles write_run_output(const Run& run, const std::filesystem::path& directory) {

@@ -21,6 +21,11 @@ struct RunFiles {
 /// Creates `directory` and checks that files can be written there, so that a
 /// bad output path is refused (InputError) before the run, not after it.
 void prepare_output_directory(const std::filesystem::path& directory);
+/// Takes the output directory for this process: an exclusive lock on its
+/// file `.oobleck.lock`, held until the process ends (however it ends, so a
+/// killed run leaves no stale lock). A second run into the same directory is
+/// refused (InputError) naming the directory and the lock file.
+void lock_output_directory(const std::filesystem::path& directory);
 
 /// Writes the run's output into `directory` (created if missing).
 RunFiles write_run_output(const Run& run, const std::filesystem::path& directory);

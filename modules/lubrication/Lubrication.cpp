@@ -1,5 +1,7 @@
 #include "modules/lubrication/Lubrication.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -71,7 +73,21 @@ double LubricationLaw::stable_interval(const contacts::PairState& p) const {
 
 contacts::PairResponse LubricationLaw::response(const contacts::PairState& p) const {
   const auto [squeeze, shear] = law_.resistance(p);
-  const auto [ii, ij, jj] = law_.rotation_resistance(p);
+  // The shear resistance acting at the contact point already resists the
+  // angular velocities through the arms l_i, l_j (the rank-one block
+  // shear [l_i^2, l_i l_j; l_i l_j, l_j^2]); the rotation block is what the
+  // rotation term adds to it, kept positive semi-definite. For equal spheres
+  // the response is then the law's own Jacobian.
+  auto [ii, ij, jj] = law_.rotation_resistance(p);
+  const double li = p.arm_i(), lj = p.arm_j();
+  ii -= shear * li * li, ij -= shear * li * lj, jj -= shear * lj * lj;
+  const double mean = 0.5 * (ii + jj), half = std::hypot(0.5 * (ii - jj), ij);
+  if (mean - half < 0.0) {  // drop the negative eigenvalue
+    const double top = std::max(0.0, mean + half);
+    if (half == 0.0) return {squeeze, shear, top, 0.0, top};
+    const double c = (0.5 * (ii - jj)) / half, s = ij / half;  // cos, sin of twice the eigenvector's angle
+    ii = top * 0.5 * (1.0 + c), jj = top * 0.5 * (1.0 - c), ij = top * 0.5 * s;
+  }
   return {squeeze, shear, ii, ij, jj};
 }
 

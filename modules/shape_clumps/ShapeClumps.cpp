@@ -22,16 +22,16 @@ OOBLECK_REGISTER_MODULE("shape_clumps", ShapeClumps);
 const Schema& ShapeClumps::schema() {
   static const Schema s = [] {
     auto clump = std::make_shared<Schema>("Cornstarch-like clumps: overlapping spheres around a central one.");
-    clump->integer("spheres", "spheres per clump").fallback("5").at_least(2);
+    clump->integer("spheres", "spheres per clump").fallback("5").at_least(2).at_most(64);
     clump->real("size_spread", dim::none, "relative spread of the satellite radii").fallback("0.25").at_least(0);
     clump->real("compactness", dim::none, "0: a sphere; 1: satellites at the edge of the central sphere")
         .fallback("0.6")
         .at_least(0)
         .at_most(1);
-    clump->integer("templates", "distinct random clump shapes, shared among the bodies").fallback("16").at_least(1);
+    clump->integer("templates", "distinct random clump shapes, shared among the bodies").fallback("16").at_least(1).at_most(4096);
     clump->real("tolerance", dim::none, "relative accuracy of the mass properties").fallback("1e-4").above(0);
     auto rod = std::make_shared<Schema>("Rods: equal spheres on a line.");
-    rod->integer("spheres", "spheres per rod").fallback("5").at_least(1);
+    rod->integer("spheres", "spheres per rod").fallback("5").at_least(1).at_most(256);
     rod->real("aspect_ratio", dim::none, "length over diameter").fallback("3").at_least(1);
     auto packing = std::make_shared<Schema>("A dense random packing without contacts (FIRE relaxation of overlaps).");
     packing->real("volume_fraction", dim::none, "solid volume fraction of the box").mandatory().above(0).below(0.74);

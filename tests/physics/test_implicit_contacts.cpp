@@ -8,9 +8,11 @@
 // of bad settings.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <string>
 
+#include "framework/core/BlockAverage.hpp"
 #include "framework/core/Error.hpp"
 #include "framework/core/Simulation.hpp"
 #include "tests/support/TestSupport.hpp"
@@ -195,4 +197,35 @@ TEST_CASE("bad implicit-contact settings are refused naming the key", "[unit][co
                     Catch::Contains("tolerance"));
   CHECK_THROWS_WITH(test::make_run_text(scene("integration: implicit, max_iterations: 0")),
                     Catch::Contains("max_iterations"));
+}
+
+TEST_CASE("implicit contacts give the dense frictional rheology of the explicit strategy at fine sub-steps",
+          "[physics][contacts][implicit][slow]") {
+  // scenarios/validation/shear_thickening.yaml at 20 /s: phi = 0.56, the
+  // critical load, sigma_tilde about 12-27, three quarters of the contacts
+  // frictional. The reference is the explicit strategy at a quarter of its
+  // default stiffness fraction (about 200 sub-steps per fluid step); the
+  // implicit strategy at its defaults takes about 6. eta_r and mu agree
+  // within two combined standard errors (measured on 2 cores: eta_r
+  // 199 +- 82 against 445 +- 140, mu 0.488 +- 0.023 against 0.491 +- 0.030).
+  const auto steady = [](const Run& run, const std::string& column) {
+    const Timeseries& ts = run.simulation().timeseries();
+    const std::vector<double>& v = ts.find(column)->values;
+    return block_average(std::span<const double>(v).subspan(std::min(ts.steady_row(), v.size())));
+  };
+  const auto point = [&](const std::vector<std::string>& overrides) {
+    Run run = test::make_run("validation/shear_thickening.yaml", overrides);
+    run.execute();
+    return std::array{steady(run, "relative_viscosity"), steady(run, "macroscopic_friction"),
+                      steady(run, "substeps_mean")};
+  };
+  const auto reference = point({"domain.shear_rate=20 /s", "contacts.stiffness_fraction=0.05"});
+  const auto implicit = point({"domain.shear_rate=20 /s", "contacts.integration=implicit"});
+  for (int k = 0; k < 2; ++k) {
+    INFO((k == 0 ? "eta_r " : "mu ") << implicit[k].mean << " +- " << implicit[k].error << " against "
+                                     << reference[k].mean << " +- " << reference[k].error);
+    CHECK(std::abs(implicit[k].mean - reference[k].mean) <= 2.0 * std::hypot(implicit[k].error, reference[k].error));
+  }
+  INFO("sub-steps per fluid step: implicit " << implicit[2].mean << ", reference " << reference[2].mean);
+  CHECK(implicit[2].mean <= 8.0);
 }

@@ -7,6 +7,10 @@
 // with a checkpoint and complete output, and the run continues from it.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
@@ -42,7 +46,9 @@ TEST_CASE("a restarted run continues bit for bit", "[restart]") {
   std::vector<std::string> kShort = ::kShort;
   const std::string remap = GENERATE("0 um", "0.05 um");
   kShort.push_back("modules.coupling_nt.remap_distance=" + remap);
-  INFO("remap_distance " << remap);
+  const std::string integration = GENERATE("explicit", "implicit");
+  kShort.push_back("contacts.integration=" + integration);
+  INFO("remap_distance " << remap << ", contacts.integration " << integration);
   Run straight = test::make_run("quickstart.yaml", kShort);
   for (int s = 0; s < 240; ++s) straight.step();
 
@@ -175,4 +181,40 @@ TEST_CASE("SIGTERM leaves a checkpoint and whole output, and the run goes on fro
   CHECK(text.find("\"steps\": 802") != std::string::npos);
   CHECK(text.find("\"complete\": true") != std::string::npos);
   CHECK(std::filesystem::exists(out / "quickstart_bodies.xdmf"));  // the snapshots, for ParaView
+}
+
+TEST_CASE("a second run into the same output folder is refused while the first holds it", "[restart][cli]") {
+  // The lock is an flock on <out>/.oobleck.lock, released when its process
+  // ends however it ends; here the test holds it as a running oobleck would.
+  const auto out = test::scratch_dir() / "locked";
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
+  const auto lock = out / ".oobleck.lock";
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT, 0644);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  const std::string run = "run " + test::scenario("quickstart.yaml").string() + " --threads 1 --out " + out.string() +
+                          " --set \"run={steps: 3}\"";
+  const auto refused = test::run_oobleck(run);
+  INFO(refused.output);
+  CHECK(refused.status == 2);
+  CHECK_THAT(refused.output, Catch::Contains("in use by another oobleck run") && Catch::Contains(lock.string()));
+  CHECK_FALSE(std::filesystem::exists(out / "quickstart.h5"));
+  ::close(fd);  // the first run ends
+  const auto second = test::run_oobleck(run);
+  INFO(second.output);
+  CHECK(second.status == 0);
+}
+
+TEST_CASE("SIGHUP stops a run with its checkpoint like SIGTERM", "[restart][cli]") {
+  const auto out = test::scratch_dir() / "sighup";
+  std::filesystem::remove_all(out);
+  const auto stopped = test::run_oobleck("run " + test::scenario("quickstart.yaml").string() +
+                                             " --threads 1 --out " + out.string() + " --set run.strain=0.8",
+                                         "timeout --preserve-status -s HUP 2 ");
+  INFO(stopped.output);
+  CHECK(stopped.status == 128 + 1);
+  CHECK(stopped.output.find("stopped by signal 1") != std::string::npos);
+  CHECK(std::filesystem::exists(out / "quickstart.checkpoint"));
+  CHECK(std::filesystem::exists(out / "summary.json"));
 }

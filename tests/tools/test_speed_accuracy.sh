@@ -1,16 +1,18 @@
 #!/bin/bash
 # tools/speed_accuracy end to end, --quick: both cases write one CSV row per
-# run with its error and wall time, and the chart. The drag case's error
+# run with its error and wall time, and the chart (the sub-step case with an
+# implicit-contacts row). The drag case's error
 # against Zick & Homsy must shrink from a = 3 to a = 4 (the run is short, so
 # only the trend is checked; the full case is in bench/README.md).
 # Usage: test_speed_accuracy.sh SOURCE_DIR BINARY_DIR
 set -euo pipefail
 src=$1 bin=$2
+declare -A rows=([resolution]=2 [substeps]=3)  # quick: a = 3, 4; two explicit scales and the implicit default
 for case in resolution substeps; do
   out=$bin/test-scratch/speed_accuracy_$case
   rm -rf "$out"
   "$src/tools/speed_accuracy" --case "$case" --quick --oobleck "$bin/oobleck" --out "$out" --jobs 2
-  test "$(wc -l < "$out/speed_accuracy.csv")" -eq 3
+  test "$(wc -l < "$out/speed_accuracy.csv")" -eq $((rows[$case] + 1))
   head -1 "$out/speed_accuracy.csv" | grep -q "wall_time_s"
   head -1 "$out/speed_accuracy.csv" | grep -q "error"
   test -s "$out/speed_accuracy.png"
@@ -20,4 +22,5 @@ import csv, sys
 rows = {int(r["value"]): float(r["error"]) for r in csv.DictReader(open(sys.argv[1]))}
 assert rows[4] < rows[3], rows
 PY
+grep -q "^substeps,implicit," "$bin/test-scratch/speed_accuracy_substeps/speed_accuracy.csv"
 echo "speed_accuracy: ok"

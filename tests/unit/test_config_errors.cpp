@@ -82,9 +82,36 @@ TEST_CASE("bad input exits 2 with a message naming the key, value and what is al
        "domain: {cells: [16, 16, 16]}\nrun: {steps: 2}\nmodules:\n  shape_clumps:\n    radius: 2\n"
        "    packing: {volume_fraction: 0.1, motion: affine}\n",
        {"bad.yaml:6", "modules.shape_clumps.packing.motion = affine", "needs a sheared domain", "choose rest"}},
+      {"a quantity that overflows once in SI units",
+       "units: {dx: 1 um}\ndomain: {cells: [16, 16, 16]}\nrun: {steps: 2}\nmodules:\n  shape_clumps:\n"
+       "    radius: 2 um\n    packing: {volume_fraction: 0.1}\n  repulsion: {c0: 1e-16 J}\n"
+       "  critical_load: {force: 1e300 GN}\n",
+       {"critical_load.force", "1e300 GN", "too large"}},
+      {"a clump of more spheres than an int holds",
+       "domain: {cells: [16, 16, 16]}\nrun: {steps: 2}\nmodules:\n  shape_clumps:\n    shape: clump\n"
+       "    radius: 2\n    clump: {spheres: 3000000000}\n    packing: {volume_fraction: 0.1}\n",
+       {"spheres", "3000000000", "64"}},
       {"a module twice",
        "domain: {cells: [4, 4, 4]}\nrun: {steps: 2}\nmodules:\n  fluid_lbm: {}\n  fluid_lbm: {}\n",
-       {"bad.yaml:5", "'fluid_lbm' is listed twice"}},
+       {"bad.yaml:5", "'modules.fluid_lbm' is given twice"}},
+      {"a run of more steps than any machine takes", "domain: {cells: [4, 4, 4]}\nrun: {steps: 9223372036854775807}\nmodules: {fluid_lbm: {}}\n",
+       {"run.steps", "fluid steps", "1e+10"}},
+      {"a strain past any run", "domain:\n  cells: [4, 4, 4]\n  boundary: {y: lees_edwards}\n  shear_rate: 1e-4\n"
+       "run: {strain: 1e300}\nmodules: {fluid_lbm: {}}\n",
+       {"run.strain", "fluid steps", "1e+10"}},
+      {"a lattice flow far past the speed of sound",
+       "domain:\n  cells: [8, 8, 8]\n  boundary: {y: lees_edwards}\n  shear_rate: 0.5\nrun: {steps: 2}\n"
+       "modules: {fluid_lbm: {}}\n",
+       {"Mach_shear", "units.mach_limit", "Lower the shear rate"}},
+      {"two couplings acting on the same bodies",
+       "domain: {cells: [16, 16, 16]}\nrun: {steps: 2}\nmodules:\n  fluid_lbm: {}\n  shape_clumps:\n"
+       "    placement: list\n    radius: 2\n    bodies: [{position: [8, 8, 8]}]\n  coupling_nt: {}\n"
+       "  coupling_stokes_drag: {}\n",
+       {"coupling_nt", "coupling_stokes_drag", "bodies.fluid_load"}},
+      {"a top-level block twice",
+       "domain: {cells: [4, 4, 4]}\nrun: {steps: 2}\ndomain: {cells: [8, 8, 8]}\nmodules: {fluid_lbm: {}}\n",
+       {"bad.yaml:3", "'domain' is given twice"}},
+      {"a complex key", "? [a, b]\n: 1\n" + std::string(kValid), {"bad.yaml:1", "not a plain name"}},
   };
   int index = 0;
   for (const auto& c : cases) {

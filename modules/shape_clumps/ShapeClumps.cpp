@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 
+#include "framework/bodies/NeighbourList.hpp"
 #include "framework/bodies/Packing.hpp"
 #include "framework/bodies/RigidMotion.hpp"
 #include "framework/core/ConfigNode.hpp"
@@ -73,6 +74,28 @@ const Schema& ShapeClumps::schema() {
 namespace {
 
 constexpr Phase kPhases[] = {Phase::integrate, Phase::constraints};
+
+/// Most bodies a packing may make (a typo in the radius or the box would
+/// otherwise fill the memory before the packer starts).
+constexpr double kMostPackedBodies = 5e6;
+
+/// Refuses given bodies whose spheres overlap those of another body, naming
+/// the first such pair (by index in the list or file, from 0) and the key.
+void refuse_overlaps(const bodies::Bodies& b, const Domain& domain, const char* key) {
+  bodies::NeighbourList list(0.0, 0.0);
+  list.build(b, domain, 0.0);
+  for (const auto& [i, j] : list.pairs()) {
+    const auto si = static_cast<std::size_t>(i), sj = static_cast<std::size_t>(j);
+    const double gap = domain.separation(b.sphere_position[si], b.sphere_position[sj], 0.0).norm() - b.radius[si] -
+                       b.radius[sj];
+    if (gap < 0.0) {
+      std::ostringstream m;
+      m << "modules.shape_clumps." << key << ": bodies " << b.body[si] << " and " << b.body[sj]
+        << " overlap (surface gap " << gap << " dx); given bodies must not overlap.";
+      throw InputError(m.str());
+    }
+  }
+}
 
 /// Makes the shape of one body of equivalent radius a.
 class ShapeMaker {
@@ -151,6 +174,8 @@ void ShapeClumps::configure(const ConfigNode& own, Simulation& sim) {
                               e.vector3("angular_velocity"), e.boolean("prescribed")};
       store.add(make_shape(a, i), density, state);
     }
+    store.update_sphere_positions();
+    refuse_overlaps(store, domain, "bodies");
     what << entries.size() << " listed bodies";
   } else if (placement == "file") {
     if (!own.has("file")) own.fail("file", "must name a CSV file for placement: file.");
@@ -162,12 +187,23 @@ void ShapeClumps::configure(const ConfigNode& own, Simulation& sim) {
                               units.to_lattice(1.0, dim::rate) * r.angular_velocity, false};
       store.add(make_shape(units.to_lattice(r.radius, dim::length), i), density, state);
     }
+    store.update_sphere_positions();
+    refuse_overlaps(store, domain, "file");
     what << records.size() << " bodies from " << own.text("file");
   } else {
     if (!own.has("packing")) own.fail("packing", "must be given (volume_fraction, gap, seed) for placement: packing.");
     const ConfigNode p = own.block("packing");
     const double a = need_radius("for a packing"), sigma = own.real("radius_std");
+    if (!(sigma >= 0.0 && 3.0 * sigma < a))
+      own.fail("radius_std", "= " + std::to_string(sigma) + " must be >= 0 and below a third of the radius (" +
+                                 std::to_string(a) + "): the Gaussian is cut at 3 sigma and no radius may reach 0.");
     const double target = p.real("volume_fraction") * domain.volume();
+    const double expected = target / (4.0 / 3.0 * std::numbers::pi * std::pow(a - 3.0 * sigma, 3));
+    if (!(expected <= kMostPackedBodies))
+      p.fail("volume_fraction", "in this box at radius " + std::to_string(a) + " asks for about " +
+                                    std::to_string(expected) + " bodies, more than the " +
+                                    std::to_string(kMostPackedBodies) +
+                                    " a packing may hold; use a larger radius or a smaller box.");
     std::normal_distribution<double> gauss(0.0, 1.0);
     std::vector<double> radii;
     double volume = 0.0;

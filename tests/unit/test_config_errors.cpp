@@ -108,6 +108,18 @@ TEST_CASE("bad input exits 2 with a message naming the key, value and what is al
        "    placement: list\n    radius: 2\n    bodies: [{position: [8, 8, 8]}]\n  coupling_nt: {}\n"
        "  coupling_stokes_drag: {}\n",
        {"coupling_nt", "coupling_stokes_drag", "bodies.fluid_load"}},
+      {"listed bodies that overlap",
+       "domain: {cells: [24, 24, 24]}\nrun: {steps: 2}\nmodules:\n  shape_clumps:\n    placement: list\n"
+       "    radius: 3\n    bodies: [{position: [8, 8, 8]}, {position: [13, 8, 8]}]\n",
+       {"modules.shape_clumps.bodies", "bodies 0 and 1 overlap", "must not overlap"}},
+      {"a packing of more bodies than memory holds",
+       "units: {dx: 1 um}\ndomain: {cells: [64, 64, 64]}\nrun: {steps: 2}\nmodules:\n  shape_clumps:\n"
+       "    radius: 1e-3 um\n    packing: {volume_fraction: 0.3}\n",
+       {"volume_fraction", "bodies, more than the"}},
+      {"a radius spread that reaches zero",
+       "domain: {cells: [16, 16, 16]}\nrun: {steps: 2}\nmodules:\n  shape_clumps:\n    radius: 2\n"
+       "    radius_std: 1\n    packing: {volume_fraction: 0.1}\n",
+       {"radius_std", "third of the radius"}},
       {"a top-level block twice",
        "domain: {cells: [4, 4, 4]}\nrun: {steps: 2}\ndomain: {cells: [8, 8, 8]}\nmodules: {fluid_lbm: {}}\n",
        {"bad.yaml:3", "'domain' is given twice"}},

@@ -11,6 +11,10 @@ namespace oobleck {
 
 namespace {
 constexpr const char* kAxes = "xyz";
+/// Largest box: an axis of 2^16 cells, and 2^36 cells in all (64 GiB per
+/// double per cell), far past what one node holds but safe for the indices.
+constexpr int kMostCellsPerAxis = 1 << 16;
+constexpr double kMostCells = 68719476736.0;
 
 Boundary parse_boundary(const std::string& s) {
   if (s == "walls") return Boundary::walls;
@@ -63,7 +67,20 @@ Domain Domain::from_config(const ConfigNode& node) {
     faces.fail("x", "= 'walls' cannot be combined with y: lees_edwards; the sheared direction x must be periodic.");
   if (node.real("lees_edwards_offset") != 0.0 && b[1] != Boundary::lees_edwards)
     node.fail("lees_edwards_offset", "is set, but domain.boundary.y is not lees_edwards.");
-  return Domain(node.int_vector3("cells"), b, shear_rate, node.real("lees_edwards_offset"));
+  const std::array<int, 3> cells = node.int_vector3("cells");
+  // Cell indices are 32-bit per axis and 64-bit overall: bound both, with the halo.
+  double total = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    const int n = cells[static_cast<std::size_t>(a)];
+    if (n > kMostCellsPerAxis)
+      node.fail("cells", "has " + std::to_string(n) + " cells along " + std::string(1, kAxes[a]) + ", more than the " +
+                             std::to_string(kMostCellsPerAxis) + " an axis may have.");
+    total *= n + 2.0;
+  }
+  if (total > kMostCells)
+    node.fail("cells", "asks for " + std::to_string(total) + " cells with the halo, more than the " +
+                           std::to_string(kMostCells) + " a box may have.");
+  return Domain(cells, b, shear_rate, node.real("lees_edwards_offset"));
 }
 
 Domain::Domain(std::array<int, 3> cells, std::array<Boundary, 3> boundaries, double shear_rate, double offset0)

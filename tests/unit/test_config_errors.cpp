@@ -120,6 +120,10 @@ TEST_CASE("bad input exits 2 with a message naming the key, value and what is al
        "domain: {cells: [16, 16, 16]}\nrun: {steps: 2}\nmodules:\n  shape_clumps:\n    radius: 2\n"
        "    radius_std: 1\n    packing: {volume_fraction: 0.1}\n",
        {"radius_std", "third of the radius"}},
+      {"a box too long along an axis", "domain: {cells: [6, 536870909, 536870911]}\nrun: {steps: 2}\nmodules: {fluid_lbm: {}}\n",
+       {"domain.cells", "536870909 cells along y", "65536"}},
+      {"a lattice larger than the machine's memory", "domain: {cells: [2048, 2048, 2048]}\nrun: {steps: 2}\nmodules: {fluid_lbm: {}}\n",
+       {"GiB", "more than this machine's", "domain.cells"}},
       {"a top-level block twice",
        "domain: {cells: [4, 4, 4]}\nrun: {steps: 2}\ndomain: {cells: [8, 8, 8]}\nmodules: {fluid_lbm: {}}\n",
        {"bad.yaml:3", "'domain' is given twice"}},

@@ -42,9 +42,8 @@ constexpr int kWarmUpSteps = 10;
 /// mapped at t = 0 and moving with the shear, so the remaps per step build up
 /// to their steady rate (39 bodies and 20 images, 59 per step) as the bodies
 /// pass remap_distance: 51 per step over the first 100 steps, 58-60 from
-/// then on (eleventh session). Started at rest, they took 700 steps to come
-/// within 1 %, and rounds from step 10 read couple_prepare about half its
-/// steady value (tenth session).
+/// then on. (Bodies started at rest take 700 steps to come within 1 %, and
+/// rounds from step 10 would read couple_prepare at about half its steady value.)
 constexpr int kRemapWarmUpSteps = 200;
 
 /// Seconds so far of each "phase: module", and their sum under "step".

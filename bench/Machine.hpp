@@ -1,6 +1,6 @@
 #pragma once
-// What a benchmark ran on, printed with its figures: the project's VMs come
-// in several kinds, and a figure means little without the CPU that gave it.
+// What a benchmark ran on, printed with its figures: a figure means little
+// without the CPU that gave it.
 #include <fstream>
 #include <string>
 

@@ -47,7 +47,7 @@ inline void store(double* p, const T& v) {
 /// lane, GCC tuned for 256-bit vectors converts them in halves and stores
 /// those, and a whole pack read back from that store waits for both to reach
 /// the cache (a failed store forward): 17 % of the coupled sweep's samples
-/// on the Intel Xeon VM, "coupling adds" 47.5 -> 38.5 % (`tools/bench_ab`).
+/// on an AVX-512 Intel Xeon, "coupling adds" 47.5 -> 38.5 % (`tools/bench_ab`).
 inline Pack widen(const float* p) {
 #if defined(__AVX512F__)
   // The masked form: _mm512_cvtps_pd trips GCC 12's -Wmaybe-uninitialized.

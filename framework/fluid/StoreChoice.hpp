@@ -4,7 +4,7 @@
 // traffic, when the two buffers are not resident in the last-level cache,
 // and evict useful lines when they are. The cache size the CPU reports does
 // not say which: multi-die CPUs and virtual machines report a whole
-// package's L3 (508 MB on the project's 2-core EPYC VMs, where streaming
+// package's L3 (508 MB on a 2-core AMD EPYC guest, where streaming
 // takes the 96 x 64 x 96 sweep from 3.0 to 2.0 ms). So lattices that would
 // fit in kResident never stream, and larger ones time both kinds of store
 // over their first sweeps and keep the faster. The choice changes no value.

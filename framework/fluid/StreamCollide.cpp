@@ -20,22 +20,21 @@ constexpr std::size_t kParallelCells = 4096;
 constexpr int kPrefetchCells = 32;
 /// The prefetches fill L2 (and the levels below it; GCC's locality 2, T1 on
 /// x86), not L1 alone: a non-temporal prefetch holds one of a core's few L1
-/// fill buffers until its line arrives, which on an Intel Xeon VM (AVX-512,
+/// fill buffers until its line arrives, which on an Intel Xeon (AVX-512,
 /// AMX) capped one core at 28 MLUPS; through L2's deeper queue it swept at
 /// 50-54 (`oobleck bench fluid --size 96`, 47 -> 82 % of the roofline).
 constexpr int kPrefetchLocality = 2;
 
 /// Packs per chunk of a row in the sweep with solids: the chunk's solid
-/// inputs, then its collisions, then its deposits. On the Intel Xeon VM one
-/// pack at a time, all in registers, sweeps 12 % faster than chunks of 2 or
-/// 8 (`tools/bench_ab --runs 6`, eighth session); the AMD VMs measured 4, 8,
-/// 12 and 16 alike in the seventh session, before the sweep was flattened.
+/// inputs, then its collisions, then its deposits. One pack at a time keeps
+/// a chunk's state in registers: on an AVX-512 Intel Xeon it sweeps 12 %
+/// faster than chunks of 2 or 8 (`tools/bench_ab --runs 6`).
 constexpr int kChunkPacks = 1;
 
 /// The sweep over the interior cells. `flatten` inlines everything it calls
 /// (the unrolled lambdas of the collision and the lane sums included):
 /// GCC's limits otherwise depend on -march, and with -march=native on an
-/// Intel Xeon VM (which GCC 12 takes for rocketlake) it called the lane sums
+/// Intel Xeon that GCC 12 takes for rocketlake it called the lane sums
 /// out of line, spilling every pack around each call (-4 % on the coupled
 /// sweep, `tools/bench_ab`).
 template <class S, bool Forced, bool Streaming, int Solid>

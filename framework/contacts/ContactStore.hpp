@@ -35,7 +35,6 @@ struct ContactStats {
   long interval_steps = 0, interval_substeps = 0;
   int interval_max_substeps = 0;
   long interval_solves = 0, interval_iterations = 0;  // implicit integration: network solves, CG iterations
-  int interval_max_iterations = 0;
   long interval_rejected = 0;  // implicit integration: sub-steps taken again, shorter
 };
 

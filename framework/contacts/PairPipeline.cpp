@@ -474,7 +474,6 @@ void PairPipeline::solve_network(Simulation& sim, double dt) {
   ContactStats& stats = store.stats;
   ++stats.interval_solves;
   stats.interval_iterations += solved.iterations;
-  stats.interval_max_iterations = std::max(stats.interval_max_iterations, solved.iterations);
   if (!solved.converged) {
     std::ostringstream m;
     m << "step " << sim.clock().step << ", sub-step " << sim.clock().substep + 1

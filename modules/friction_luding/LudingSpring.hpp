@@ -57,7 +57,8 @@ struct LudingSpring {
       force *= mu_kinetic * normal_force / magnitude;
       xi = -(force + damping * p.tangential_velocity()) / stiffness;
     }
-    history = {xi, Eigen::Vector3d::Zero(), true};
+    history.spring = xi;
+    history.engaged = true;
     return force;
   }
 };

@@ -77,7 +77,7 @@ contacts::PairResponse LubricationLaw::response(const contacts::PairState& p) co
   // angular velocities through the arms l_i, l_j (the rank-one block
   // shear [l_i^2, l_i l_j; l_i l_j, l_j^2]); the rotation block is what the
   // rotation term adds to it, kept positive semi-definite. For equal spheres
-  // the response is then the law's own Jacobian.
+  // the response is then the law's own Jacobian to O(h / a).
   auto [ii, ij, jj] = law_.rotation_resistance(p);
   const double li = p.arm_i(), lj = p.arm_j();
   ii -= shear * li * li, ij -= shear * li * lj, jj -= shear * lj * lj;

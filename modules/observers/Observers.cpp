@@ -199,7 +199,6 @@ void Observers::observe_contacts(Simulation& sim, long step) {
   stats.interval_steps = stats.interval_substeps = 0;
   stats.interval_max_substeps = 0;
   stats.interval_solves = stats.interval_iterations = 0;
-  stats.interval_max_iterations = 0;
   stats.interval_rejected = 0;
 }
 

@@ -15,6 +15,7 @@
 #include "framework/core/BlockAverage.hpp"
 #include "framework/core/Error.hpp"
 #include "framework/core/Simulation.hpp"
+#include "modules/lubrication/Lubrication.hpp"
 #include "tests/support/TestSupport.hpp"
 
 using namespace oobleck;
@@ -228,4 +229,44 @@ TEST_CASE("implicit contacts give the dense frictional rheology of the explicit 
   }
   INFO("sub-steps per fluid step: implicit " << implicit[2].mean << ", reference " << reference[2].mean);
   CHECK(implicit[2].mean <= 8.0);
+}
+
+TEST_CASE("the lubrication response is the Jeffrey-Onishi law's own Jacobian", "[physics][contacts][implicit]") {
+  // The network solve sees lubrication through PairResponse: squeeze and
+  // shear resistances on the contact velocity and the rotation block. The
+  // law is linear in the velocities, so a unit change of each gives its
+  // Jacobian exactly; for equal spheres the response reproduces it to
+  // O(h / a) (the contact arms are a + h / 2, the law's coefficients use a).
+  const double h = 0.01, a = 4.0;
+  const JeffreyOnishi jo{1.0 / 6.0, 1.0, 1.0, 1.0, 4e-4, true};
+  const LubricationLaw law(jo, false);
+  contacts::PairState p;
+  p.normal = Eigen::Vector3d::UnitX();
+  p.gap = h;
+  p.radius_i = p.radius_j = a;
+  p.velocity.setZero();
+  p.omega_i.setZero();
+  p.omega_j.setZero();
+  p.reduced_mass = 100.0;
+  const contacts::PairResponse r = law.response(p);
+  const auto load = [&](const Eigen::Vector3d& v, const Eigen::Vector3d& wi, const Eigen::Vector3d& wj) {
+    contacts::PairState q = p;
+    q.velocity = v, q.omega_i = wi, q.omega_j = wj;
+    return jo(q);
+  };
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero(), n = p.normal, t = Eigen::Vector3d::UnitY();
+  // squeeze and sliding: exact
+  CHECK(load(n, zero, zero).force.dot(n) == Approx(-r.normal).epsilon(1e-12));
+  CHECK(load(t, zero, zero).force.dot(t) == Approx(-r.tangential).epsilon(1e-12));
+  // a turn of sphere i about z: the contact point moves by l_i (e_z x n)
+  const Eigen::Vector3d e = Eigen::Vector3d::UnitZ();
+  const double li = p.arm_i(), lj = p.arm_j();
+  const Eigen::Vector3d force = -r.tangential * li * e.cross(n);
+  const Eigen::Vector3d torque_i = li * n.cross(force) - r.rotation_ii * e;
+  const Eigen::Vector3d torque_j = lj * n.cross(force) - r.rotation_ij * e;
+  const contacts::PairLoad turned = load(zero, e, zero);
+  const double tolerance = 2.0 * h / a;
+  CHECK((turned.force - force).norm() <= tolerance * force.norm());
+  CHECK((turned.torque_i - torque_i).norm() <= tolerance * torque_i.norm());
+  CHECK((turned.torque_j - torque_j).norm() <= tolerance * torque_i.norm());
 }

@@ -7,6 +7,9 @@
 # writes out/quickstart/: summary.json (steady-state means with errors, after
 # strain 0.5), quickstart.h5, quickstart.xdmf, and with tools/plot_run the
 # plot quickstart.png of eta_r, mu, P and Z against strain.
+# The contacts are stepped implicitly (contacts.integration: implicit): 2
+# sub-steps per fluid step, eta_r = 6.90 +- 0.22 against 6.47 +- 0.15 from
+# the explicit strategy at 64.
 # Keys that matter: domain.shear_rate (sigma / sigma_0), modules.shape_clumps.
 # packing.volume_fraction, modules.friction_luding.mu, modules.critical_load.force.
 name: quickstart
@@ -22,6 +25,7 @@ domain:
   shear_rate: 6000 /s
 run:
   strain: 2
+contacts: {integration: implicit}
 modules:
   fluid_lbm: {initial: {flow: shear}}
   shape_clumps:

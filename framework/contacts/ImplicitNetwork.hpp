@@ -2,11 +2,11 @@
 // The linear system of the pair pipeline's implicit integration
 // (contacts.integration: implicit; PairPipeline.hpp).
 //
-// Over a sub-step dt every pair's load answers a change dw of its contact
-// velocity linearly (PairResponse): dF_i = -C_p dw with
+// Over a sub-step dt every pair's lubrication and normal load answers a
+// change dw of its contact velocity linearly (PairResponse): dF_i = -C_p dw with
 //   C_p = c_n n n^T + c_t (I - n n^T),
 //   c_n = R_n + dt k_n          squeeze resistance and the contact's spring constant -dF_n/dh,
-//   c_t = R_t + dt k_t + g_t    shear resistance and a sticking friction spring,
+//   c_t = R_t                   shear resistance,
 // and torques -P (r_ii dw_i + r_ij dw_j), -P (r_ij dw_i + r_jj dw_j) on the
 // tangential angular velocities (lubrication's rotation term),
 // w_p = J_p V the velocity of i's contact point relative to j's, V the
@@ -21,6 +21,16 @@
 // both on all threads, each body summing its own pairs (no atomics, results
 // independent of the thread count).
 //
+// Friction is not in the solve: the tangential law is advanced explicitly
+// at the sub-step's start and its force enters F as a constant, so its
+// stable interval (sqrt(m_red / k_t) for a Luding spring) bounds the
+// sub-step. Its stiffness is moderate (k_t dt^2 / m_red ~ 0.04 at the
+// paper's settings and five sub-steps per fluid step), and a spring advanced
+// on the solved velocities V_1 instead holds the paper's dense frictional
+// suspension jammed until dt is below about 1/64 of a fluid step, where the
+// explicit strategy and this one advanced from V_0 relax it at any sub-step
+// count from 4 up (the same state, 300 fluid steps).
+//
 // Stability: for one pair, m u' = -k x - R u, the step reads
 // u_1 (m + R dt + k dt^2) = m u_0 - dt k x_0 with x_1 = x_0 + dt u_1; its
 // amplification matrix has determinant 1 / (1 + a + b) and trace
@@ -30,7 +40,8 @@
 // alone, keeps this for a body pressed by many stiff contacts at once, where
 // a pair-by-pair update overshoots. The step is first order in dt; the
 // sub-steps resolve the motion (no gap closes by more than
-// contacts.gap_fraction of itself), not the stiffness.
+// contacts.gap_fraction of itself) and the friction spring, not the
+// stiffness of lubrication and the repulsion layer.
 #include <Eigen/Core>
 #include <span>
 #include <vector>

@@ -153,14 +153,6 @@ class TangentialLaw : public PairLaw {
   virtual void evaluate(std::span<const PairState> pairs, std::span<const std::uint8_t> frictional,
                         std::span<const double> friction_normal_force, std::span<PairHistory> history, double dt,
                         std::span<PairLoad> loads) const = 0;
-  /// The tangential coefficient of the load over a sub-step dt from the
-  /// pair's history (a sticking spring: k_t dt + gamma_t; a sliding contact,
-  /// whose force is bounded by mu F_n: 0). The history is not advanced.
-  virtual double response(const PairState& pair, double friction_normal_force, const PairHistory& history,
-                          double dt) const {
-    (void)pair, (void)friction_normal_force, (void)history, (void)dt;
-    return 0.0;
-  }
   double range() const override { return 0.0; }
 };
 

@@ -338,8 +338,8 @@ void PairPipeline::evaluate_network(Simulation& sim) {
   bodies::Bodies& b = sim.bodies();
   const std::size_t pairs = list_->pairs().size();
   network_.resize(pairs, b.size());
-  for (auto* v : {&normal_force_, &normal_stiffness_, &friction_force_}) v->resize(pairs);
-  normal_loads_.resize(pairs);
+  for (auto* v : {&normal_force_, &normal_stiffness_}) v->resize(pairs);
+  for (auto* v : {&normal_loads_, &friction_loads_}) v->resize(pairs);
   for (auto* v : {&force_, &torque_, &rhs_linear_, &rhs_angular_, &predicted_, &predicted_angular_})
     v->resize(b.size());
   Clock& clock = sim.clock();
@@ -350,7 +350,8 @@ void PairPipeline::evaluate_network(Simulation& sim) {
   // there (a friction contact that slides, a layer that lets go), is taken
   // again, shorter.
   history_before_.assign(store.history.begin(), store.history.end());
-  for (;;) {
+  for (bool retake = false;; retake = true) {
+    if (retake) std::copy(history_before_.begin(), history_before_.end(), store.history.begin());
     const double dt = clock.substep_length();
     linearize(sim, dt, overlaps, first_overlap);
     solve_network(sim, dt);
@@ -393,8 +394,6 @@ void PairPipeline::withdraw_network(Simulation& sim) {
     b.force[k] -= force_[k];
     b.torque[k] -= torque_[k];
   }
-  ContactStore& store = sim.contact_store();
-  std::copy(history_before_.begin(), history_before_.end(), store.history.begin());
 }
 
 void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::ptrdiff_t& first_overlap) {
@@ -411,18 +410,15 @@ void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::pt
     const auto f = static_cast<std::size_t>(start);
     const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - start));
     const std::span<const PairState> states(states_.data() + f, count);
-    const std::span<PairHistory> history(store.history.data() + f, count);
-    std::array<PairHistory, kBatch> trial;
-    std::copy(history.begin(), history.end(), trial.begin());
-    load_batch(slots, states, 0.0, std::span<PairHistory>(trial.data(), count), dt, batch, count);
+    // friction is advanced here, at the sub-step's start, once per try
+    load_batch(slots, states, 0.0, std::span<PairHistory>(store.history.data() + f, count), dt, batch, count);
     store_batch(sim, f, states, batch, count_overlaps, first);
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t p = f + k;
       const PairState& s = states[k];
-      if (!batch.frictional[k]) history[k] = PairHistory{};
       normal_loads_[p] = batch.normal[k];
+      friction_loads_[p] = batch.friction[k];
       normal_force_[p] = batch.normal_force[k];
-      friction_force_[p] = batch.friction_normal_force[k];
       normal_stiffness_[p] = slots.normal && slots.normal->linearized() ? slots.normal->stiffness(s) : 0.0;
       // The normal load at h_0 - dt u_0: F(X_0 + dt V_0), so that the solve's
       // response to dV gives the load at h_0 - dt u_1 (as the spring's trial does).
@@ -431,8 +427,6 @@ void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::pt
       PairResponse r;
       if (slots.lubrication && slots.lubrication->linearized()) r = slots.lubrication->response(s);
       r.normal += dt * normal_stiffness_[p];
-      if (batch.frictional[k] && slots.tangential && slots.tangential->linearized())
-        r.tangential += slots.tangential->response(s, batch.friction_normal_force[k], history[k], dt);
       const auto [i, j] = list_->pairs()[p];
       const auto si = static_cast<std::size_t>(i), sj = static_cast<std::size_t>(j);
       ImplicitNetwork::Link& l = links[p];
@@ -529,30 +523,24 @@ void PairPipeline::apply_network(Simulation& sim, double dt) {
       states[k].omega_i = predicted_angular_[static_cast<std::size_t>(b.body[si])];
       states[k].omega_j = predicted_angular_[static_cast<std::size_t>(b.body[sj])];
     }
-    const std::span<PairLoad> lubrication(batch.lubrication.data(), count), friction(batch.friction.data(), count);
+    const std::span<PairLoad> lubrication(batch.lubrication.data(), count);
     std::fill(lubrication.begin(), lubrication.end(), PairLoad{});
-    std::fill(friction.begin(), friction.end(), PairLoad{});
     if (slots.lubrication) slots.lubrication->evaluate(states, 0.0, lubrication);
-    if (slots.tangential) {
-      const std::span<std::uint8_t> is_frictional(batch.frictional.data(), count);
-      for (std::size_t k = 0; k < count; ++k) is_frictional[k] = store.frictional[f + k];
-      slots.tangential->evaluate(states, is_frictional, std::span<const double>(friction_force_.data() + f, count),
-                                 std::span<PairHistory>(store.history.data() + f, count), dt, friction);
-    }
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t p = f + k;
+      const PairLoad& friction = friction_loads_[p];
       // the normal load at h_1 = h_0 - dt u_1, linearised; it never pulls
       const double increment =
           std::max(-normal_force_[p], dt * normal_stiffness_[p] * states[k].approach_speed());
       PairLoad normal = normal_loads_[p];
       normal.force -= increment * states[k].normal;
       PairLoad& total = store.load[p];
-      total.force = lubrication[k].force + normal.force + friction[k].force;
-      total.torque_i = lubrication[k].torque_i + normal.torque_i + friction[k].torque_i;
-      total.torque_j = lubrication[k].torque_j + normal.torque_j + friction[k].torque_j;
+      total.force = lubrication[k].force + normal.force + friction.force;
+      total.torque_i = lubrication[k].torque_i + normal.torque_i + friction.torque_i;
+      total.torque_j = lubrication[k].torque_j + normal.torque_j + friction.torque_j;
       store.force_lubrication[p] = lubrication[k].force;
       store.force_normal[p] = normal.force;
-      store.force_friction[p] = friction[k].force;
+      store.force_friction[p] = friction.force;
     }
   }
   // The bodies' contact loads, kept for the next sub-step's plan.

@@ -87,9 +87,10 @@ class PairPipeline final : public Module {
   void report_overlaps(Simulation& sim, long overlaps, std::ptrdiff_t first_overlap) const;
   void evaluate(Simulation& sim);
   /// The implicit integration's sub-step (integration: implicit): the
-  /// loads and responses at the start, the network solve, and the loads at
-  /// the solved velocities; a step that would close a gap by more than
-  /// gap_fraction of it is taken again, shorter.
+  /// loads and responses at the start (friction advanced there, explicitly),
+  /// the network solve, and the lubrication and normal loads at the solved
+  /// velocities; a step that would close a gap by more than gap_fraction of
+  /// it is taken again, shorter, from the same friction history.
   void evaluate_network(Simulation& sim);
   void linearize(Simulation& sim, double dt, long& overlaps, std::ptrdiff_t& first_overlap);
   /// Solves for the velocities at the sub-step's end (predicted_, predicted_angular_).
@@ -101,7 +102,7 @@ class PairPipeline final : public Module {
   void apply_network(Simulation& sim, double dt);
   /// The velocities the bodies reach over dt under their loads (predicted_, predicted_angular_).
   void reached_velocities(Simulation& sim, double dt);
-  /// Takes apply_network's loads back and restores the pairs' history.
+  /// Takes apply_network's loads back.
   void withdraw_network(Simulation& sim);
   /// Second pass for an implicit lubrication law (PairLaw.hpp).
   void evaluate_implicit_lubrication(Simulation& sim);
@@ -119,8 +120,8 @@ class PairPipeline final : public Module {
   std::vector<const PairLaw*> laws_;        // the filled slots with a range (for planning)
   // implicit integration
   ImplicitNetwork network_;
-  std::vector<PairLoad> normal_loads_;                 // per pair: the normal law's load at h_0
-  std::vector<double> normal_force_, normal_stiffness_, friction_force_;  // per pair
+  std::vector<PairLoad> normal_loads_, friction_loads_;  // per pair: the normal law's at h_0, friction's at V_0
+  std::vector<double> normal_force_, normal_stiffness_;  // per pair
   std::vector<Eigen::Vector3d> force_, torque_, rhs_linear_, rhs_angular_;  // per body
   std::vector<Eigen::Vector3d> predicted_angular_;  // per body: omega at the sub-step's end
   std::vector<PairHistory> history_before_;          // per pair, for a sub-step taken again

@@ -42,11 +42,6 @@ double LudingLaw::stable_interval(const contacts::PairState& pair) const {
   return std::sqrt(pair.reduced_mass / spring_.stiffness);
 }
 
-double LudingLaw::response(const contacts::PairState& pair, double friction_normal_force,
-                           const contacts::PairHistory& history, double dt) const {
-  return spring_.sticks(pair, friction_normal_force, history, dt) ? spring_.stiffness * dt + spring_.damping : 0.0;
-}
-
 void LudingLaw::evaluate(std::span<const contacts::PairState> pairs, std::span<const std::uint8_t> frictional,
                          std::span<const double> friction_normal_force, std::span<contacts::PairHistory> history,
                          double dt, std::span<contacts::PairLoad> loads) const {

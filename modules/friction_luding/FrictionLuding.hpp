@@ -2,8 +2,7 @@
 // friction_luding: fills the tangential-law slot with Luding's static and
 // kinetic spring (LudingSpring.hpp). mu sets mu_s = mu_k = mu_m (the paper's
 // choice); mu_s and mu_k set them apart. The stable interval of a pair is
-// sqrt(m_red / k_t);
-// its linear response is k_t dt + gamma_t while the trial force sticks.
+// sqrt(m_red / k_t), under either contacts.integration.
 #include "framework/contacts/LawModule.hpp"
 #include "framework/contacts/PairLaw.hpp"
 #include "modules/friction_luding/LudingSpring.hpp"
@@ -14,9 +13,6 @@ class LudingLaw final : public contacts::TangentialLaw {
  public:
   explicit LudingLaw(LudingSpring spring) : spring_(spring) {}
   double stable_interval(const contacts::PairState& pair) const override;
-  bool linearized() const override { return true; }
-  double response(const contacts::PairState& pair, double friction_normal_force,
-                  const contacts::PairHistory& history, double dt) const override;
   void evaluate(std::span<const contacts::PairState> pairs, std::span<const std::uint8_t> frictional,
                 std::span<const double> friction_normal_force, std::span<contacts::PairHistory> history, double dt,
                 std::span<contacts::PairLoad> loads) const override;

@@ -42,12 +42,6 @@ struct LudingSpring {
     return {xi, -stiffness * xi - damping * vt};
   }
 
-  /// Whether the trial force over dt stays within static friction.
-  bool sticks(const contacts::PairState& p, double normal_force, const contacts::PairHistory& history,
-              double dt) const {
-    return trial(p, history, dt).force.norm() <= mu_static * normal_force;
-  }
-
   /// Advances the spring in `history` over dt and returns the friction force on i.
   Eigen::Vector3d operator()(const contacts::PairState& p, double normal_force, contacts::PairHistory& history,
                              double dt) const {

@@ -24,6 +24,12 @@
 # The coupling maps a body's solid fractions anew only once it has moved
 # 0.05 dx (remap_distance): on the quick-start suspension this changes eta_r
 # by 0.2 % (its error bar is 2.4 %) and saves two thirds of the mapping.
+# The contacts are stepped implicitly (contacts.integration: implicit,
+# framework/contacts/ImplicitNetwork.hpp): 7 sub-steps per fluid step where
+# the explicit strategy takes 40 to 80. In a 48^3 box at 30 /s to strain 1.5
+# it gives eta_r = 108 +- 5, mu = 0.625 +- 0.013, Z = 3.64 +- 0.06 against
+# 91 +- 6, 0.642 +- 0.017, 3.58 +- 0.06 from the explicit strategy with
+# explicit lubrication at 81 sub-steps (bench/README.md).
 # Test: tests/regression/test_scenarios.cpp (a few steps).
 name: paper_base
 units:
@@ -42,6 +48,7 @@ run:
 output:
   checkpoint_every: 5000
 contacts:
+  integration: implicit
   max_substeps: 2000
 modules:
   fluid_lbm: {initial: {flow: shear}}

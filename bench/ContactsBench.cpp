@@ -5,8 +5,8 @@
 #include <string>
 
 #include "bench/Machine.hpp"
-#include "framework/core/Run.hpp"
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Run.hpp"
+#include "framework/sim/Simulation.hpp"
 
 namespace oobleck::bench {
 namespace {

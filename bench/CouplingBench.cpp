@@ -9,7 +9,7 @@
 #include "bench/Machine.hpp"
 #include "bench/Median.hpp"
 #include "framework/bodies/NeighbourList.hpp"
-#include "framework/core/Run.hpp"
+#include "framework/sim/Run.hpp"
 
 namespace oobleck::bench {
 namespace {

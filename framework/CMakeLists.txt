@@ -1,45 +1,54 @@
-# The framework: core (no physics law), fluid storage and kernels, I/O.
-# One shared library, so that the host and every plugin see one module registry.
-add_library(oobleck_framework SHARED
-  bodies/Bodies.cpp
-  bodies/Snapshots.cpp
-  bodies/NeighbourList.cpp
-  bodies/Packing.cpp
-  bodies/RigidMotion.cpp
-  bodies/Shape.cpp
-  contacts/ContactStore.cpp
-  contacts/Coordination.cpp
-  contacts/ImplicitNetwork.cpp
-  contacts/PairPipeline.cpp
-  core/ConfigNode.cpp
-  core/Dimension.cpp
-  core/Domain.cpp
-  core/Plugins.cpp
-  core/Quantity.cpp
-  core/Registry.cpp
-  core/Run.cpp
-  core/Scenario.cpp
-  core/Scheduler.cpp
-  core/Schema.cpp
-  core/Simulation.cpp
-  core/Timeseries.cpp
-  core/BlockAverage.cpp
-  core/StateArchive.cpp
-  core/Units.cpp
-  fluid/Boundaries.cpp
-  fluid/Fields.cpp
-  fluid/VelocitySamples.cpp
-  fluid/Lattice.cpp
-  fluid/SolidCoverage.cpp
-  fluid/StoreChoice.cpp
-  fluid/StreamCollide.cpp
-  io/AtomicFile.cpp
-  io/Hdf5File.cpp
-  io/Json.cpp
-  io/RunOutput.cpp
-  io/Xdmf.cpp
-)
-target_include_directories(oobleck_framework PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(oobleck_framework
-  PUBLIC Eigen3::Eigen yaml-cpp oobleck_options
-  PRIVATE spdlog::spdlog ${HDF5_C_LIBRARIES} ${CMAKE_DL_LIBS})
+# The framework in layers, each a shared library that links only the layers
+# below it (and is linked with --no-undefined, so a call into a higher layer
+# fails to link):
+#   core      configuration, units, registry, plugins, checkpoints (no physics law)
+#   io        HDF5, JSON and XDMF writers
+#   bodies    rigid bodies, neighbour lists, packing
+#   fluid     lattice storage and kernels
+#   contacts  pair laws' interfaces, contact store, implicit network
+#   sim       what assembles a run: Simulation, Scheduler, Run, PairPipeline, RunOutput
+# check_layers.cmake refuses an include from a higher layer at every build.
+# The registry lives in oobleck_core, so the host and every plugin see one.
+function(oobleck_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;LAYERS;PRIVATE" ${ARGN})
+  add_library(oobleck_${name} SHARED ${L_SOURCES})
+  target_include_directories(oobleck_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(oobleck_${name} PUBLIC oobleck_options ${L_LAYERS} PRIVATE ${L_PRIVATE})
+  target_link_options(oobleck_${name} PRIVATE -Wl,--no-undefined)
+  add_dependencies(oobleck_${name} oobleck_layering)
+endfunction()
+
+add_custom_target(oobleck_layering
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake
+  COMMENT "Checking the framework's layering")
+
+oobleck_layer(core
+  SOURCES
+    core/AtomicFile.cpp core/BlockAverage.cpp core/ConfigNode.cpp core/Dimension.cpp core/Domain.cpp
+    core/Plugins.cpp core/Quantity.cpp core/Registry.cpp core/Scenario.cpp core/Schema.cpp
+    core/StateArchive.cpp core/Timeseries.cpp core/Units.cpp
+  LAYERS Eigen3::Eigen yaml-cpp
+  PRIVATE ${CMAKE_DL_LIBS})
+oobleck_layer(io
+  SOURCES io/Hdf5File.cpp io/Json.cpp io/Xdmf.cpp
+  LAYERS oobleck_core
+  PRIVATE ${HDF5_C_LIBRARIES})
+target_include_directories(oobleck_io PUBLIC ${HDF5_INCLUDE_DIRS})
+oobleck_layer(bodies
+  SOURCES bodies/Bodies.cpp bodies/NeighbourList.cpp bodies/Packing.cpp bodies/RigidMotion.cpp bodies/Shape.cpp
+          bodies/Snapshots.cpp
+  LAYERS oobleck_core)
+oobleck_layer(fluid
+  SOURCES fluid/Boundaries.cpp fluid/Fields.cpp fluid/Lattice.cpp fluid/SolidCoverage.cpp fluid/StoreChoice.cpp
+          fluid/StreamCollide.cpp fluid/VelocitySamples.cpp
+  LAYERS oobleck_core)
+oobleck_layer(contacts
+  SOURCES contacts/ContactStore.cpp contacts/Coordination.cpp contacts/ImplicitNetwork.cpp
+  LAYERS oobleck_bodies)
+oobleck_layer(sim
+  SOURCES sim/PairPipeline.cpp sim/Run.cpp sim/RunOutput.cpp sim/Scheduler.cpp sim/Simulation.cpp
+  LAYERS oobleck_io oobleck_contacts oobleck_fluid)
+
+# What modules, plugins, the bench and the tests link.
+add_library(oobleck_framework INTERFACE)
+target_link_libraries(oobleck_framework INTERFACE oobleck_sim)

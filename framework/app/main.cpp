@@ -15,9 +15,9 @@
 #include "framework/app/CommandLine.hpp"
 #include "framework/core/Error.hpp"
 #include "framework/core/Registry.hpp"
-#include "framework/core/Run.hpp"
 #include "framework/core/Schema.hpp"
-#include "framework/io/RunOutput.hpp"
+#include "framework/sim/Run.hpp"
+#include "framework/sim/RunOutput.hpp"
 
 namespace oobleck::app {
 namespace {
@@ -66,8 +66,8 @@ int run(const CommandLine& cl) {
 #endif
   Run run(Scenario::from_file(scenario_path(cl), cl.overrides));
   if (cl.out) run.set_output_directory(*cl.out);
-  io::prepare_output_directory(run.output_directory());
-  io::lock_output_directory(run.output_directory());
+  prepare_output_directory(run.output_directory());
+  lock_output_directory(run.output_directory());
   run.enable_checkpoints();
   if (cl.restart) run.restore_checkpoint(*cl.restart);
   std::cout << run.describe();
@@ -96,7 +96,7 @@ int run(const CommandLine& cl) {
         contacts.last_overlap.gap);
   if (contacts.capped_steps > 0)
     spdlog::warn("{} fluid steps wanted more than contacts.max_substeps sub-steps", contacts.capped_steps);
-  const io::RunFiles files = io::write_run_output(run, run.output_directory());
+  const RunFiles files = write_run_output(run, run.output_directory());
   if (stop_signal != 0) {
     spdlog::warn(
         "stopped by signal {} after step {} of {}; wrote {} and the output so far. Continue with: oobleck run {} "

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "framework/core/AtomicFile.hpp"
 #include "framework/core/Error.hpp"
-#include "framework/io/AtomicFile.hpp"
 
 namespace oobleck {
 namespace {
@@ -85,7 +85,7 @@ StateArchive StateArchive::read(const std::filesystem::path& path) {
 }
 
 void StateArchive::write(const std::filesystem::path& path) const {
-  io::AtomicFile file(path);
+  AtomicFile file(path);
   {
     std::ofstream out(file.temporary(), std::ios::binary | std::ios::trunc);
     const std::uint64_t header[2] = {static_cast<std::uint64_t>(data_.size()), checksum(data_.data(), data_.size())};

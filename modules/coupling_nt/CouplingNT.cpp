@@ -7,10 +7,10 @@
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/Error.hpp"
 #include "framework/core/Registry.hpp"
-#include "framework/core/Simulation.hpp"
 #include "framework/core/StateArchive.hpp"
 #include "framework/core/Threads.hpp"
 #include "framework/fluid/Fields.hpp"
+#include "framework/sim/Simulation.hpp"
 #include "modules/coupling_nt/SolidFraction.hpp"
 
 namespace oobleck {

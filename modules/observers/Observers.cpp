@@ -8,9 +8,9 @@
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/Error.hpp"
 #include "framework/core/Registry.hpp"
-#include "framework/core/Simulation.hpp"
 #include "framework/core/StateArchive.hpp"
 #include "framework/fluid/Fields.hpp"
+#include "framework/sim/Simulation.hpp"
 #include "modules/observers/SuspensionStress.hpp"
 
 namespace oobleck {

@@ -1,6 +1,6 @@
 #include "modules/observers/SuspensionStress.hpp"
 
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Simulation.hpp"
 
 namespace oobleck {
 

@@ -6,7 +6,7 @@
 
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/Registry.hpp"
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Simulation.hpp"
 
 namespace oobleck {
 

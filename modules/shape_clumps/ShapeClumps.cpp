@@ -12,7 +12,7 @@
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/Error.hpp"
 #include "framework/core/Registry.hpp"
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Simulation.hpp"
 #include "modules/shape_clumps/BodyFile.hpp"
 #include "modules/shape_clumps/ClumpGenerator.hpp"
 

@@ -16,7 +16,7 @@
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/PluginApi.hpp"
 #include "framework/core/Schema.hpp"
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Simulation.hpp"
 #include "plugins/cundall_strack/CundallStrackSpring.hpp"
 
 namespace oobleck::plugins {

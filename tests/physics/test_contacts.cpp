@@ -11,7 +11,7 @@
 
 #include "framework/contacts/PairLaw.hpp"
 #include "framework/core/Error.hpp"
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Simulation.hpp"
 #include "modules/critical_load/CriticalLoad.hpp"
 #include "modules/friction_luding/LudingSpring.hpp"
 #include "modules/repulsion/ContactRepulsion.hpp"

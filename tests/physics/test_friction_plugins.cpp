@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Simulation.hpp"
 #include "tests/support/TestSupport.hpp"
 
 using namespace oobleck;

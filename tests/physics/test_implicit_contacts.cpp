@@ -14,7 +14,7 @@
 
 #include "framework/core/BlockAverage.hpp"
 #include "framework/core/Error.hpp"
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Simulation.hpp"
 #include "modules/lubrication/Lubrication.hpp"
 #include "tests/support/TestSupport.hpp"
 

@@ -9,7 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "framework/contacts/Coordination.hpp"
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Simulation.hpp"
 #include "tests/support/TestSupport.hpp"
 
 using namespace oobleck;

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Simulation.hpp"
 #include "modules/lubrication/JeffreyOnishi.hpp"
 #include "tests/support/TestSupport.hpp"
 

@@ -4,7 +4,7 @@
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/Module.hpp"
 #include "framework/core/Schema.hpp"
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Simulation.hpp"
 
 namespace oobleck::test {
 

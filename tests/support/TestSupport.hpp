@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/core/Run.hpp"
+#include "framework/sim/Run.hpp"
 
 namespace oobleck::test {
 

@@ -1,4 +1,4 @@
-// The run's output (framework/io): one HDF5 file with /config, /units,
+// The run's output (framework/sim/RunOutput): one HDF5 file with /config, /units,
 // /timeseries and /fields in the documented layout, an XDMF sidecar,
 // summary.json, all written under temporary names and renamed.
 #include <hdf5.h>
@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "framework/core/Error.hpp"
-#include "framework/io/RunOutput.hpp"
+#include "framework/sim/RunOutput.hpp"
 #include "tests/support/TestSupport.hpp"
 
 using namespace oobleck;
@@ -58,7 +58,7 @@ TEST_CASE("a run writes HDF5, XDMF and summary.json in the documented layout", "
   run.execute();
   const auto dir = test::scratch_dir() / "output_layout";
   std::filesystem::remove_all(dir);
-  const io::RunFiles files = io::write_run_output(run, dir);
+  const RunFiles files = write_run_output(run, dir);
   REQUIRE(std::filesystem::exists(files.hdf5));
   for (const auto& e : std::filesystem::directory_iterator(dir))
     CHECK(e.path().string().find(".tmp") == std::string::npos);
@@ -104,7 +104,7 @@ TEST_CASE("snapshots carry a subsample of the fluid velocity and its ParaView si
   run.execute();
   const auto dir = test::scratch_dir() / "fluid_snapshots";
   std::filesystem::remove_all(dir);
-  const io::RunFiles files = io::write_run_output(run, dir);
+  const RunFiles files = write_run_output(run, dir);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t f = H5Fopen(files.hdf5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   REQUIRE(f >= 0);
@@ -135,7 +135,7 @@ TEST_CASE("SI scenarios write SI values with their units", "[io]") {
   Run run = test::make_run("validation/water_shear.yaml", {"domain.cells=[8, 8, 8]", "run.time=2 us"});
   run.execute();
   const auto dir = test::scratch_dir() / "output_si";
-  const io::RunFiles files = io::write_run_output(run, dir);
+  const RunFiles files = write_run_output(run, dir);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t f = H5Fopen(files.hdf5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   REQUIRE(f >= 0);
@@ -154,7 +154,7 @@ TEST_CASE("an output that cannot be written leaves no partial file", "[io]") {
   const auto dir = test::scratch_dir() / "output_blocked";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "poiseuille.h5" / "occupied");  // a directory where the file must go
-  CHECK_THROWS_AS(io::write_run_output(run, dir), std::filesystem::filesystem_error);
+  CHECK_THROWS_AS(write_run_output(run, dir), std::filesystem::filesystem_error);
   for (const auto& e : std::filesystem::directory_iterator(dir)) CHECK(e.path().filename() == "poiseuille.h5");
 }
 

@@ -5,8 +5,8 @@
 
 #include "framework/core/Error.hpp"
 #include "framework/core/Registry.hpp"
-#include "framework/core/Scheduler.hpp"
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Scheduler.hpp"
+#include "framework/sim/Simulation.hpp"
 
 using namespace oobleck;
 

@@ -4,7 +4,7 @@
 // truncated result under the final name.
 #include <filesystem>
 
-namespace oobleck::io {
+namespace oobleck {
 
 class AtomicFile {
  public:
@@ -24,4 +24,4 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-}  // namespace oobleck::io
+}  // namespace oobleck

@@ -9,10 +9,8 @@
 #include <filesystem>
 
 namespace oobleck {
-class Run;
-}
 
-namespace oobleck::io {
+class Run;
 
 struct RunFiles {
   std::filesystem::path hdf5, xdmf, summary, bodies_xdmf, fluid_xdmf;  // the last two: empty without snapshots
@@ -30,4 +28,4 @@ void lock_output_directory(const std::filesystem::path& directory);
 /// Writes the run's output into `directory` (created if missing).
 RunFiles write_run_output(const Run& run, const std::filesystem::path& directory);
 
-}  // namespace oobleck::io
+}  // namespace oobleck

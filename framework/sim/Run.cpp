@@ -1,4 +1,4 @@
-#include "framework/core/Run.hpp"
+#include "framework/sim/Run.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,11 +6,11 @@
 #include <set>
 #include <sstream>
 
-#include "framework/contacts/PairPipeline.hpp"
 #include "framework/core/Error.hpp"
 #include "framework/core/Plugins.hpp"
 #include "framework/core/Registry.hpp"
 #include "framework/core/StateArchive.hpp"
+#include "framework/sim/PairPipeline.hpp"
 
 namespace oobleck {
 namespace {

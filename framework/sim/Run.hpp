@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "framework/core/Scenario.hpp"
-#include "framework/core/Scheduler.hpp"
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Scheduler.hpp"
+#include "framework/sim/Simulation.hpp"
 
 namespace oobleck {
 

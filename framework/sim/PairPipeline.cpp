@@ -1,4 +1,4 @@
-#include "framework/contacts/PairPipeline.hpp"
+#include "framework/sim/PairPipeline.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/Error.hpp"
 #include "framework/core/Schema.hpp"
-#include "framework/core/Simulation.hpp"
 #include "framework/core/StateArchive.hpp"
 #include "framework/core/Threads.hpp"
+#include "framework/sim/Simulation.hpp"
 
 namespace oobleck::contacts {
 

@@ -1,10 +1,10 @@
-#include "framework/io/AtomicFile.hpp"
+#include "framework/core/AtomicFile.hpp"
 
 #include <unistd.h>
 
 #include <system_error>
 
-namespace oobleck::io {
+namespace oobleck {
 
 AtomicFile::AtomicFile(std::filesystem::path final_path)
     : final_(std::move(final_path)),
@@ -22,4 +22,4 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
-}  // namespace oobleck::io
+}  // namespace oobleck

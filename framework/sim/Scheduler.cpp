@@ -1,4 +1,4 @@
-#include "framework/core/Scheduler.hpp"
+#include "framework/sim/Scheduler.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "framework/core/Error.hpp"
-#include "framework/core/Simulation.hpp"
 #include "framework/core/Timeseries.hpp"
+#include "framework/sim/Simulation.hpp"
 
 namespace oobleck {
 namespace {

@@ -1,4 +1,4 @@
-#include "framework/core/Simulation.hpp"
+#include "framework/sim/Simulation.hpp"
 
 #include <stdexcept>
 

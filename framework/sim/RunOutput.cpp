@@ -1,4 +1,4 @@
-#include "framework/io/RunOutput.hpp"
+#include "framework/sim/RunOutput.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -10,17 +10,19 @@
 #include <cmath>
 #include <fstream>
 
+#include "framework/core/AtomicFile.hpp"
 #include "framework/core/BlockAverage.hpp"
 #include "framework/core/Error.hpp"
-#include "framework/core/Run.hpp"
 #include "framework/fluid/Fields.hpp"
-#include "framework/io/AtomicFile.hpp"
 #include "framework/io/Hdf5File.hpp"
 #include "framework/io/Json.hpp"
 #include "framework/io/Xdmf.hpp"
+#include "framework/sim/Run.hpp"
 
-namespace oobleck::io {
+namespace oobleck {
 namespace {
+
+using io::Hdf5File, io::Json, io::XdmfField, io::XdmfFrame;
 
 void write_units(Hdf5File& h5, const Simulation& sim) {
   const Units& u = sim.units();
@@ -411,22 +413,22 @@ RunFiles write_run_output(const Run& run, const std::filesystem::path& directory
     const std::vector<XdmfField> fields{{"velocity", "/fields/velocity", 3},
                                         {"density", "/fields/density", 1},
                                         {"viscous_stress", "/fields/viscous_stress", 6}};
-    write_text(files.xdmf, xdmf_fields(files.hdf5.filename().string(), sim.lattice().cells(), "/fields/coordinates",
+    write_text(files.xdmf, io::xdmf_fields(files.hdf5.filename().string(), sim.lattice().cells(), "/fields/coordinates",
                                        fields, sim.units().to_si(sim.clock().time(), dim::time)));
   } else {
     files.xdmf.clear();
   }
   if (!frames.empty()) {
     files.bodies_xdmf = directory / (run.name() + "_bodies.xdmf");
-    write_text(files.bodies_xdmf, xdmf_snapshots(files.hdf5.filename().string(), frames, sim.snapshots().spheres()));
+    write_text(files.bodies_xdmf, io::xdmf_snapshots(files.hdf5.filename().string(), frames, sim.snapshots().spheres()));
   }
   if (!fluid_frames.empty()) {
     files.fluid_xdmf = directory / (run.name() + "_fluid.xdmf");
-    write_text(files.fluid_xdmf, xdmf_fluid_snapshots(files.hdf5.filename().string(), fluid_frames,
+    write_text(files.fluid_xdmf, io::xdmf_fluid_snapshots(files.hdf5.filename().string(), fluid_frames,
                                                       sim.fluid_samples().points(), "/snapshots/fluid_coordinates"));
   }
   write_text(files.summary, summary(run).dump());
   return files;
 }
 
-}  // namespace oobleck::io
+}  // namespace oobleck

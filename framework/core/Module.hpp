@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "framework/core/Phase.hpp"
@@ -32,7 +33,9 @@ struct Requirements {
 class Module {
  public:
   virtual ~Module() = default;
-  virtual std::string_view name() const = 0;
+  /// The name the module is known by: the one it was registered under
+  /// (ModuleRegistry::create hands it over), so it is written once.
+  std::string_view name() const { return name_; }
   /// Reads the validated block and sets up state in the Simulation.
   /// Throws InputError for combinations the schema alone cannot refuse.
   virtual void configure(const ConfigNode& own, Simulation& sim) = 0;
@@ -48,6 +51,15 @@ class Module {
     (void)phase;
     return {};
   }
+
+ protected:
+  Module() = default;
+  /// A module built by the framework itself rather than by name (the pair pipeline).
+  explicit Module(std::string name) : name_(std::move(name)) {}
+
+ private:
+  friend class ModuleRegistry;
+  std::string name_;
 };
 
 }  // namespace oobleck

@@ -39,7 +39,9 @@ std::unique_ptr<Module> ModuleRegistry::create(const std::string& name) const {
     throw InputError("unknown module '" + name + "'. " + closest_name(name, names()) + "Registered modules: " + valid +
                      ".");
   }
-  return e->make();
+  std::unique_ptr<Module> module = e->make();
+  module->name_ = e->name;
+  return module;
 }
 
 std::vector<const ModuleEntry*> ModuleRegistry::entries() const {

@@ -27,7 +27,8 @@ class ModuleRegistry {
   /// Adds an entry. The same entry twice is a no-op; a different entry under a
   /// taken name throws InputError naming both origins, unless `replace`.
   void add(ModuleEntry entry, bool replace = false);
-  /// Throws InputError listing every valid name when `name` is unknown.
+  /// A new module of the type registered as `name`, which becomes its
+  /// name(). Throws InputError listing every valid name when `name` is unknown.
   std::unique_ptr<Module> create(const std::string& name) const;
   const ModuleEntry* find(const std::string& name) const;
   /// All entries, sorted by name.

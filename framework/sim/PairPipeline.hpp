@@ -49,7 +49,7 @@ class PairPipeline final : public Module {
  public:
   static const Schema& schema();
 
-  std::string_view name() const override { return "contacts"; }
+  PairPipeline() : Module("contacts") {}
   void configure(const ConfigNode& own, Simulation& sim) override;
   std::span<const Phase> phases() const override;
   void run(Phase phase, Simulation& sim) override;

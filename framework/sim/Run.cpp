@@ -241,7 +241,9 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
   }
   resolved_ = YAML::Clone(top.resolved());
   for (const std::string& name : configure_order(accesses)) {
-    auto it = std::find_if(built.begin(), built.end(), [&](const auto& m) { return m->name() == name; });
+    // the registry named each module as the scenario did (ModuleRegistry::create)
+    const auto it = std::find_if(built.begin(), built.end(), [&](const auto& m) { return m->name() == name; });
+    if (it == built.end()) throw std::logic_error("Run: module '" + name + "' was ordered but not built");
     const ConfigNode own(modules[name], *ModuleRegistry::instance().find(name)->schema, "modules." + name, source,
                          &sim.units());
     (*it)->configure(own, sim);

@@ -39,7 +39,6 @@ class CouplingNT final : public Module {
  public:
   static const Schema& schema();
 
-  std::string_view name() const override { return "coupling_nt"; }
   void configure(const ConfigNode& own, Simulation& sim) override;
   std::span<const Phase> phases() const override;
   void run(Phase phase, Simulation& sim) override;

@@ -17,7 +17,6 @@ class CouplingStokesDrag final : public Module {
  public:
   static const Schema& schema();
 
-  std::string_view name() const override { return "coupling_stokes_drag"; }
   void configure(const ConfigNode& own, Simulation& sim) override;
   std::span<const Phase> phases() const override;
   void run(Phase phase, Simulation& sim) override;

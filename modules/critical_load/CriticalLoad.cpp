@@ -54,11 +54,11 @@ void CriticalLoad::configure(const ConfigNode& own, Simulation& sim) {
   const Units& u = sim.units();
   sim.units().report("sigma_0", u.to_si(sigma_0, dim::stress), std::nullopt,
                      "onset stress F_CL / (6 pi R^2), in " + u.label(dim::stress));
-  sim.pair_slots().gate.fill(std::make_unique<CriticalLoadGate>(f_cl), "critical_load");
+  sim.pair_slots().gate.fill(std::make_unique<CriticalLoadGate>(f_cl), std::string(name()));
 }
 
 void Coulomb::configure(const ConfigNode&, Simulation& sim) {
-  sim.pair_slots().gate.fill(std::make_unique<CriticalLoadGate>(0.0), "coulomb");
+  sim.pair_slots().gate.fill(std::make_unique<CriticalLoadGate>(0.0), std::string(name()));
 }
 
 }  // namespace oobleck

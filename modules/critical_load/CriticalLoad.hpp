@@ -25,7 +25,6 @@ struct CriticalLoadGate final : contacts::FrictionGate {
 class CriticalLoad final : public contacts::LawModule {
  public:
   static const Schema& schema();
-  std::string_view name() const override { return "critical_load"; }
   void configure(const ConfigNode& own, Simulation& sim) override;
   Access access() const override { return {{"bodies.pose"}, {"contacts.friction_gate"}}; }
   Requirements requirements() const override { return {{"contacts.normal_law"}}; }
@@ -34,7 +33,6 @@ class CriticalLoad final : public contacts::LawModule {
 class Coulomb final : public contacts::LawModule {
  public:
   static const Schema& schema();
-  std::string_view name() const override { return "coulomb"; }
   void configure(const ConfigNode& own, Simulation& sim) override;
   Access access() const override { return {{"bodies.pose"}, {"contacts.friction_gate"}}; }
   Requirements requirements() const override { return {{"contacts.normal_law"}}; }

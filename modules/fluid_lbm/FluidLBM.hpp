@@ -19,7 +19,6 @@ class FluidLBM final : public Module {
  public:
   static const Schema& schema();
 
-  std::string_view name() const override { return "fluid_lbm"; }
   void configure(const ConfigNode& own, Simulation& sim) override;
   std::span<const Phase> phases() const override;
   void run(Phase phase, Simulation& sim) override;

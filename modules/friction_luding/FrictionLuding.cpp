@@ -35,7 +35,7 @@ void FrictionLuding::configure(const ConfigNode& own, Simulation& sim) {
     own.fail("mu_k", "= " + std::to_string(mu_k) + " exceeds mu_s = " + std::to_string(mu_s) +
                          "; kinetic friction cannot exceed static friction.");
   const LudingSpring spring{own.real("stiffness"), own.real("damping"), mu_s, mu_k};
-  sim.pair_slots().tangential.fill(std::make_unique<LudingLaw>(spring), "friction_luding");
+  sim.pair_slots().tangential.fill(std::make_unique<LudingLaw>(spring), std::string(name()));
 }
 
 double LudingLaw::stable_interval(const contacts::PairState& pair) const {

@@ -25,7 +25,6 @@ class LudingLaw final : public contacts::TangentialLaw {
 class FrictionLuding final : public contacts::LawModule {
  public:
   static const Schema& schema();
-  std::string_view name() const override { return "friction_luding"; }
   void configure(const ConfigNode& own, Simulation& sim) override;
   Access access() const override { return {{"bodies.pose"}, {"contacts.tangential_law"}}; }
   Requirements requirements() const override { return {{"contacts.friction_gate"}}; }

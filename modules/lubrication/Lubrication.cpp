@@ -58,7 +58,7 @@ void Lubrication::configure(const ConfigNode& own, Simulation& sim) {
   if (law.squeeze_cutoff == 0 && law.shear_cutoff == 0 && law.rotation_cutoff == 0)
     own.fail("squeeze", "and shear and rotation are all off: remove the lubrication module instead.");
   sim.pair_slots().lubrication.fill(std::make_unique<LubricationLaw>(law, own.text("integration") == "implicit"),
-                                    "lubrication");
+                                    std::string(name()));
 }
 
 double LubricationLaw::range() const {

@@ -44,7 +44,6 @@ class LubricationLaw final : public contacts::LubricationLaw {
 class Lubrication final : public contacts::LawModule {
  public:
   static const Schema& schema();
-  std::string_view name() const override { return "lubrication"; }
   void configure(const ConfigNode& own, Simulation& sim) override;
   Access access() const override { return {{"bodies.pose"}, {"contacts.lubrication_law"}}; }
 };

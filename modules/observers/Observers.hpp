@@ -54,7 +54,6 @@ class Observers final : public Module {
  public:
   static const Schema& schema();
 
-  std::string_view name() const override { return "observers"; }
   void configure(const ConfigNode& own, Simulation& sim) override;
   std::span<const Phase> phases() const override;
   void run(Phase phase, Simulation& sim) override;

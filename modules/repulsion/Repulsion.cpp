@@ -38,7 +38,7 @@ void Repulsion::configure(const ConfigNode& own, Simulation& sim) {
   const double thickness = own.has("thickness") ? own.real("thickness") : own.real("thickness_relative") * R;
   const ContactRepulsion law{own.real("c0"), thickness, own.real("smallest_gap_relative") * thickness};
   sim.units().report("repulsion_thickness_lattice", thickness, std::nullopt, "contact layer d_c in lattice spacings");
-  sim.pair_slots().normal.fill(std::make_unique<RepulsionLaw>(law), "repulsion");
+  sim.pair_slots().normal.fill(std::make_unique<RepulsionLaw>(law), std::string(name()));
 }
 
 double RepulsionLaw::stable_interval(const contacts::PairState& pair) const {

@@ -27,7 +27,6 @@ class RepulsionLaw final : public contacts::NormalLaw {
 class Repulsion final : public contacts::LawModule {
  public:
   static const Schema& schema();
-  std::string_view name() const override { return "repulsion"; }
   void configure(const ConfigNode& own, Simulation& sim) override;
   Access access() const override { return {{"bodies.pose"}, {"contacts.normal_law"}}; }
 };

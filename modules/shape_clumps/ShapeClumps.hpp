@@ -21,7 +21,6 @@ class ShapeClumps final : public Module {
  public:
   static const Schema& schema();
 
-  std::string_view name() const override { return "shape_clumps"; }
   void configure(const ConfigNode& own, Simulation& sim) override;
   std::span<const Phase> phases() const override;
   void run(Phase phase, Simulation& sim) override;

@@ -53,11 +53,10 @@ class CundallStrack final : public contacts::LawModule {
     }();
     return s;
   }
-  std::string_view name() const override { return "cundall_strack"; }
   void configure(const ConfigNode& own, Simulation& sim) override {
     sim.pair_slots().tangential.fill(
         std::make_unique<CundallStrackLaw>(CundallStrackSpring{own.real("stiffness"), own.real("mu")}),
-        "cundall_strack");
+        std::string(name()));
   }
   Access access() const override { return {{"bodies.pose"}, {"contacts.tangential_law"}}; }
   Requirements requirements() const override { return {{"contacts.friction_gate"}}; }

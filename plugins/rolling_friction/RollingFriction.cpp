@@ -70,12 +70,11 @@ class RollingFriction final : public contacts::LawModule {
     }();
     return s;
   }
-  std::string_view name() const override { return "rolling_friction"; }
   void configure(const ConfigNode& own, Simulation& sim) override {
     sim.pair_slots().tangential.fill(std::make_unique<RollingFrictionLaw>(
                                          CundallStrackSpring{own.real("stiffness"), own.real("mu")},
                                          CundallStrackSpring{own.real("rolling_stiffness"), own.real("rolling_mu")}),
-                                     "rolling_friction");
+                                     std::string(name()));
   }
   Access access() const override { return {{"bodies.pose"}, {"contacts.tangential_law"}}; }
   Requirements requirements() const override { return {{"contacts.friction_gate"}}; }

@@ -1,6 +1,6 @@
 #pragma once
 // A module that only counts its calls, for the plugin tests: it records the
-// number of observe calls so far into the time series "plugin_probe".
+// number of observe calls so far into the time series named as the module.
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/Module.hpp"
 #include "framework/core/Schema.hpp"
@@ -18,9 +18,8 @@ class ProbeModule final : public Module {
     }();
     return s;
   }
-  std::string_view name() const override { return "plugin_probe"; }
   void configure(const ConfigNode&, Simulation& sim) override {
-    column_ = sim.timeseries().declare("plugin_probe", dim::none, "observe calls so far");
+    column_ = sim.timeseries().declare(std::string(name()), dim::none, "observe calls so far");
   }
   std::span<const Phase> phases() const override {
     static constexpr Phase p[] = {Phase::observe};

@@ -39,6 +39,22 @@ TEST_CASE("a scenario loads a plugin and runs its module", "[plugins]") {
   CHECK_THAT(run.describe(), Catch::Contains("plugin_probe"));
 }
 
+TEST_CASE("a module is known by the name it was registered under", "[plugins]") {
+  // The probe plugin registers one type as plugin_probe and plugin_probe_alias;
+  // the registry hands each instance its name, which names its column.
+  const std::string yaml = std::string("plugins: [") + OOBLECK_PROBE_PLUGIN +
+                           "]\ndomain: {cells: [4, 4, 4]}\nrun: {steps: 2}\n"
+                           "modules:\n  fluid_lbm: {}\n  plugin_probe_alias: {}\n";
+  Run run = test::make_run_text(yaml);
+  run.execute();
+  CHECK_FALSE(run.simulation().timeseries().find("plugin_probe"));
+  const auto* column = run.simulation().timeseries().find("plugin_probe_alias");
+  REQUIRE(column);
+  CHECK(column->values == std::vector<double>{1, 2, 3});
+  CHECK(ModuleRegistry::instance().create("plugin_probe_alias")->name() == "plugin_probe_alias");
+  CHECK(ModuleRegistry::instance().create("fluid_lbm")->name() == "fluid_lbm");
+}
+
 TEST_CASE("broken plugins are refused with a message naming the file", "[plugins]") {
   const auto before = names();
   const auto not_a_library = test::write_file("plugins/not_a_library.so", "this is text\n");

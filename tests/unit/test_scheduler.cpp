@@ -17,12 +17,12 @@ class Recorder final : public Module {
  public:
   Recorder(std::string name, std::vector<Phase> phases, Access access, std::vector<std::string>& log,
            Requirements needs = {})
-      : name_(std::move(name)),
+      : Module(name),
+        name_(std::move(name)),
         phases_(std::move(phases)),
         access_(std::move(access)),
         needs_(std::move(needs)),
         log_(log) {}
-  std::string_view name() const override { return name_; }
   void configure(const ConfigNode&, Simulation&) override {}
   std::span<const Phase> phases() const override { return phases_; }
   void run(Phase p, Simulation&) override { log_.push_back(name_ + "@" + std::string(phase_name(p))); }

@@ -22,6 +22,7 @@ add_executable(oobleck_tests
   unit/test_scheduler.cpp
   unit/test_solid_coverage.cpp
   unit/test_store_choice.cpp
+  unit/test_timeseries.cpp
   unit/test_units.cpp
   physics/test_clumps.cpp
   physics/test_coupling.cpp

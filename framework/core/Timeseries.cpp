@@ -1,16 +1,19 @@
 #include "framework/core/Timeseries.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 
+#include "framework/core/Error.hpp"
 #include "framework/core/StateArchive.hpp"
 
 namespace oobleck {
 
-int Timeseries::declare(const std::string& name, Dimension dimension, const std::string& doc) {
+int Timeseries::declare(const std::string& name, Dimension dimension, const std::string& doc, Values allowed) {
   for (std::size_t i = 0; i < columns_.size(); ++i)
     if (columns_[i].name == name) return static_cast<int>(i);
-  columns_.push_back({name, dimension, doc, {}});
+  columns_.push_back({name, dimension, doc, {}, allowed});
   columns_.back().values.reserve(reserved_);
   columns_.back().values.resize(steps_.size(), std::numeric_limits<double>::quiet_NaN());
   return static_cast<int>(columns_.size() - 1);
@@ -23,6 +26,12 @@ void Timeseries::reserve(std::size_t rows) {
 }
 
 void Timeseries::record(int id, long step, double value) {
+  const Column& column = columns_[static_cast<std::size_t>(id)];
+  if (!std::isfinite(value) && column.allowed == Values::finite)
+    throw RunError("step " + std::to_string(step) + ": the observable '" + column.name + "' (" + column.doc +
+                   ") is " + (std::isnan(value) ? "NaN" : "infinite") +
+                   "; the run has gone unstable. Check the report's Mach, Re_p and stable-interval figures "
+                   "(oobleck check), or shorten the steps.");
   if (steps_.empty() || steps_.back() != step) {
     steps_.push_back(step);
     for (auto& c : columns_) c.values.push_back(std::numeric_limits<double>::quiet_NaN());

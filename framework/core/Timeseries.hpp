@@ -14,18 +14,27 @@ class StateArchive;
 
 class Timeseries {
  public:
+  /// What a column may record: finite values only (a non-finite one means the
+  /// run has gone unstable), or also NaN where the quantity is undefined (a
+  /// ratio whose denominator vanishes, such as mu = sigma / P at P = 0).
+  enum class Values { finite, may_be_undefined };
   struct Column {
     std::string name;
     Dimension dimension;
     std::string doc;
     std::vector<double> values;  // lattice units; NaN where not observed at a row's step
+    Values allowed = Values::finite;
   };
 
   /// Declares a column (or returns the existing one of that name).
-  int declare(const std::string& name, Dimension dimension, const std::string& doc);
+  int declare(const std::string& name, Dimension dimension, const std::string& doc,
+              Values allowed = Values::finite);
   /// Reserves room for `rows` observations in every column.
   void reserve(std::size_t rows);
-  /// Records value (lattice units) of column `id` at `step`; a new step opens a new row.
+  /// Records value (lattice units) of column `id` at `step`; a new step opens
+  /// a new row. A non-finite value in a column of finite values throws
+  /// RunError naming the column and the step: the run stops there, before the
+  /// value reaches a checkpoint or the summary.
   void record(int id, long step, double value);
 
   const std::vector<long>& steps() const { return steps_; }

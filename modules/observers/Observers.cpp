@@ -116,8 +116,10 @@ void Observers::configure(const ConfigNode& own, Simulation& sim) {
   if (sim.domain().sheared()) {
     relative_viscosity_ = ts.declare("relative_viscosity", dim::none, "eta_r = sigma_xy / (eta_f shear_rate)");
     if (bodies_) {
-      mu_ = ts.declare("macroscopic_friction", dim::none, "mu = sigma_shear / P");
-      viscous_number_ = ts.declare("viscous_number", dim::none, "Iv = eta_f |shear_rate| / P");
+      mu_ = ts.declare("macroscopic_friction", dim::none, "mu = sigma_shear / P (NaN at P = 0)",
+                       Timeseries::Values::may_be_undefined);
+      viscous_number_ = ts.declare("viscous_number", dim::none, "Iv = eta_f |shear_rate| / P (NaN at P = 0)",
+                                   Timeseries::Values::may_be_undefined);
     }
   }
   contacts_ = sim.pair_slots().any();
@@ -132,7 +134,8 @@ void Observers::configure(const ConfigNode& own, Simulation& sim) {
     contact_count_ = ts.declare("contacts", dim::none, "pairs the normal law pushes (gap < d_c)");
     frictional_count_ = ts.declare("frictional_contacts", dim::none, "pairs the friction gate holds frictional");
     frictional_fraction_ =
-        ts.declare("frictional_fraction", dim::none, "f = frictional contacts / contacts (NaN without contacts)");
+        ts.declare("frictional_fraction", dim::none, "f = frictional contacts / contacts (NaN without contacts)",
+                   Timeseries::Values::may_be_undefined);
     coordination_frictional_ =
         ts.declare("coordination_number_frictional", dim::none, "Z_f = 2 frictional contacts / bodies");
     coordination_ = ts.declare("coordination_number", dim::none, "Z = 2 contacts / bodies");

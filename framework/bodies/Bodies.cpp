@@ -7,6 +7,46 @@
 
 namespace oobleck::bodies {
 
+void Bodies::check_restored(const StateArchive& a) const {
+  const std::size_t n = id.size(), spheres = body.size();
+  const auto sized = [&](std::string_view name, std::size_t size, std::size_t want, const char* what) {
+    if (size != want) a.refuse(name, "holds ", size, " entries for ", want, " ", what);
+  };
+  sized("position", position.size(), n, "bodies");
+  sized("orientation", orientation.size(), n, "bodies");
+  sized("velocity", velocity.size(), n, "bodies");
+  sized("angular_momentum", angular_momentum.size(), n, "bodies");
+  sized("angular_velocity", angular_velocity.size(), n, "bodies");
+  sized("force_fluid", force_fluid.size(), n, "bodies");
+  sized("torque_fluid", torque_fluid.size(), n, "bodies");
+  sized("moment_fluid", moment_fluid.size(), n, "bodies");
+  sized("force", force.size(), n, "bodies");
+  sized("torque", torque.size(), n, "bodies");
+  sized("force_external", force_external.size(), n, "bodies");
+  sized("mass", mass.size(), n, "bodies");
+  sized("inertia", inertia.size(), n, "bodies");
+  sized("prescribed", prescribed.size(), n, "bodies");
+  sized("first_sphere", first_sphere.size(), n, "bodies");
+  sized("number_of_spheres", number_of_spheres.size(), n, "bodies");
+  sized("volume", volume.size(), n, "bodies");
+  sized("offset", offset.size(), spheres, "spheres");
+  sized("radius", radius.size(), spheres, "spheres");
+  sized("sphere_position", sphere_position.size(), spheres, "spheres");
+  std::size_t next = 0;  // the bodies' spheres are consecutive and in body order
+  for (std::size_t b = 0; b < n; ++b) {
+    if (first_sphere[b] < 0 || static_cast<std::size_t>(first_sphere[b]) != next)
+      a.refuse("first_sphere", "[", b, "] = ", first_sphere[b], " where body ", b, "'s spheres start at ", next);
+    if (number_of_spheres[b] < 1 || static_cast<std::size_t>(number_of_spheres[b]) > spheres - next)
+      a.refuse("number_of_spheres", "[", b, "] = ", number_of_spheres[b], " with ", spheres - next, " spheres left");
+    for (std::size_t s = next; s < next + static_cast<std::size_t>(number_of_spheres[b]); ++s)
+      if (body[s] != static_cast<int>(b)) a.refuse("body", "[", s, "] = ", body[s], " for a sphere of body ", b);
+    if (!prescribed[b] && !(mass[b] > 0.0 && std::isfinite(mass[b])))
+      a.refuse("mass", "[", b, "] = ", mass[b], ", not a positive finite mass");
+    next += static_cast<std::size_t>(number_of_spheres[b]);
+  }
+  if (next != spheres) a.refuse("body", "lists ", spheres, " spheres, the bodies ", next);
+}
+
 void Bodies::archive(StateArchive& a) {
   a.scope("bodies.");
   a.vector("id", id);
@@ -32,6 +72,7 @@ void Bodies::archive(StateArchive& a) {
   a.vector("radius", radius);
   a.vector("sphere_position", sphere_position);
   a.value("next_id", next_id_);
+  if (a.loading()) check_restored(a);
   a.scope("");
 }
 

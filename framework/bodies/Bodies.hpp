@@ -71,7 +71,8 @@ class Bodies {
   double kinetic_energy() const;
   Eigen::Vector3d momentum() const;
 
-  /// Saves or restores every array (checkpoints).
+  /// Saves or restores every array (checkpoints); a restored one is checked
+  /// (sizes, each body's consecutive spheres, masses) before use.
   void archive(StateArchive& archive);
 
   std::vector<std::int64_t> id;
@@ -97,6 +98,8 @@ class Bodies {
 
  private:
   std::int64_t next_id_ = 0;
+ private:
+  void check_restored(const StateArchive& archive) const;
 };
 
 }  // namespace oobleck::bodies

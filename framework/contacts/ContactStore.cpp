@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <numeric>
+#include <string>
+#include <utility>
 
 #include "framework/core/StateArchive.hpp"
 
 namespace oobleck::contacts {
 
-void ContactStore::archive(StateArchive& a) {
+void ContactStore::archive(StateArchive& a, std::size_t spheres) {
   a.scope("contacts.");
   a.vector("sphere_i", sphere_i);
   a.vector("sphere_j", sphere_j);
@@ -24,8 +26,46 @@ void ContactStore::archive(StateArchive& a) {
   a.vector("keys", keys_);
   a.vector("swapped", swapped_);
   a.value("stats", stats);
+  if (a.loading()) check_restored(a, spheres);
   a.scope("");
 }
+
+void ContactStore::check_restored(const StateArchive& a, std::size_t spheres) const {
+  const std::size_t n = sphere_i.size();
+  const auto sized = [&](std::string_view name, std::size_t size, std::size_t want) {
+    if (size != want) a.refuse(name, "holds ", size, " entries where ", want, " are due");
+  };
+  for (const auto& [name, size] : {std::pair<std::string_view, std::size_t>{"sphere_j", sphere_j.size()},
+                                   {"history", history.size()},
+                                   {"load", load.size()},
+                                   {"force_lubrication", force_lubrication.size()},
+                                   {"force_normal", force_normal.size()},
+                                   {"force_friction", force_friction.size()},
+                                   {"branch", branch.size()},
+                                   {"gap", gap.size()},
+                                   {"frictional", frictional.size()},
+                                   {"keys", keys_.size()},
+                                   {"swapped", swapped_.size()}})
+    sized(name, size, n);
+  if (sphere_offset.empty() && n == 0 && sphere_pairs.empty()) return;  // a scene without pair laws
+  sized("sphere_offset", sphere_offset.size(), spheres + 1);
+  sized("sphere_pairs", sphere_pairs.size(), 2 * n);
+  for (std::size_t p = 0; p < n; ++p)
+    if (sphere_i[p] < 0 || sphere_j[p] <= sphere_i[p] || static_cast<std::size_t>(sphere_j[p]) >= spheres)
+      a.refuse("sphere_i", "[", p, "] pairs spheres ", sphere_i[p], " and ", sphere_j[p], " of ", spheres);
+  if (sphere_offset.front() != 0 || sphere_offset.back() != static_cast<int>(sphere_pairs.size()))
+    a.refuse("sphere_offset", "does not span sphere_pairs");
+  for (std::size_t s = 0; s < spheres; ++s) {
+    if (sphere_offset[s + 1] < sphere_offset[s]) a.refuse("sphere_offset", "decreases at sphere ", s);
+    for (int e = sphere_offset[s]; e < sphere_offset[s + 1]; ++e) {
+      const int entry = sphere_pairs[static_cast<std::size_t>(e)];
+      const auto p = static_cast<std::size_t>(entry >> 1);
+      if (entry < 0 || p >= n || ((entry & 1) == 0 ? sphere_i[p] : sphere_j[p]) != static_cast<int>(s))
+        a.refuse("sphere_pairs", "[", e, "] = ", entry, " is not a pair of sphere ", s);
+    }
+  }
+}
+
 namespace {
 
 /// Stable identity of sphere s: its body's id and its place within the body.

@@ -43,8 +43,10 @@ class ContactStore {
   /// Resizes to the new pair list, carrying history over by sphere identity.
   void rebuild(std::span<const std::pair<int, int>> pairs, const bodies::Bodies& bodies);
   std::size_t size() const { return history.size(); }
-  /// Saves or restores pairs, histories, loads and counters (checkpoints).
-  void archive(StateArchive& archive);
+  /// Saves or restores pairs, histories, loads and counters (checkpoints); a
+  /// restored store is checked against `spheres`, the bodies' sphere count
+  /// (sizes, sphere indices, the per-sphere pair index), before use.
+  void archive(StateArchive& archive, std::size_t spheres);
 
   // Per pair p (n_pairs), lattice units:
   std::vector<int> sphere_i, sphere_j;  // its spheres (i < j)
@@ -63,6 +65,7 @@ class ContactStore {
   ContactStats stats;
 
  private:
+  void check_restored(const StateArchive& archive, std::size_t spheres) const;
   using Key = std::array<std::uint64_t, 2>;
   std::vector<Key> keys_, previous_keys_;
   std::vector<std::uint8_t> swapped_;  // per pair: its sphere i has the larger key

@@ -98,6 +98,11 @@ void StateArchive::write(const std::filesystem::path& path) const {
   file.commit();
 }
 
+void StateArchive::refuse_text(std::string_view name, const std::string& what) const {
+  throw InputError("checkpoint '" + source_ + "': record '" + prefix_ + std::string(name) + "' " + what +
+                   "; it is damaged or was not written by this scenario.");
+}
+
 std::size_t StateArchive::peek_size(std::string_view name) const {
   const std::string full = prefix_ + std::string(name);
   std::size_t cursor = cursor_;

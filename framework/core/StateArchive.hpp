@@ -18,6 +18,7 @@
 // names the first mismatch.
 #include <cstdint>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -58,7 +59,19 @@ class StateArchive {
   /// Prefix for the names of the following records ("bodies."), for messages.
   void scope(std::string prefix) { prefix_ = std::move(prefix); }
 
+  /// Throws InputError: the loaded record `name` (in the current scope) is
+  /// inconsistent, `what...` (streamed) says how. For checks of indices and
+  /// counts that a checksum cannot make: a checkpoint written by a faulty or
+  /// foreign tool.
+  template <class... What>
+  [[noreturn]] void refuse(std::string_view name, const What&... what) const {
+    std::ostringstream s;
+    (s << ... << what);
+    refuse_text(name, s.str());
+  }
+
  private:
+  [[noreturn]] void refuse_text(std::string_view name, const std::string& what) const;
   void bytes(std::string_view name, void* data, std::size_t size);
   std::size_t peek_size(std::string_view name) const;
 

@@ -12,7 +12,7 @@ void Simulation::archive(StateArchive& a) {
   a.value("clock.substeps", clock_.substeps);
   if (lattice_) lattice_->archive(a);
   bodies_.archive(a);
-  contact_store_.archive(a);
+  contact_store_.archive(a, bodies_.sphere_count());
   timeseries_.archive(a);
   snapshots_.archive(a);
   fluid_samples_.archive(a);

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #if defined(_OPENMP)
 #include <omp.h>
@@ -154,6 +155,37 @@ TEST_CASE("a damaged checkpoint is refused naming the file, never restarted from
     INFO(d.what << ": " << r.output);
     CHECK(r.status == 2);
     CHECK_THAT(r.output, Catch::Contains(file.string()) && Catch::Contains(d.expected));
+  }
+}
+
+TEST_CASE("a checkpoint whose indices do not fit its arrays is refused naming the record", "[restart]") {
+  // A sound checksum over unsound state (a faulty or foreign writer): every
+  // index and count is checked against its array before use.
+  struct Fault {
+    const char* record;
+    std::function<void(Simulation&)> apply;
+  };
+  const std::vector<Fault> faults{
+      {"bodies.first_sphere", [](Simulation& sim) { sim.bodies().first_sphere[3] += 1; }},
+      {"bodies.number_of_spheres", [](Simulation& sim) { sim.bodies().number_of_spheres.back() = 1 << 30; }},
+      {"bodies.body", [](Simulation& sim) { sim.bodies().body[2] = -7; }},
+      {"contacts.sphere_pairs", [](Simulation& sim) { sim.contact_store().sphere_pairs.front() = 1 << 28; }},
+      {"contacts.sphere_offset", [](Simulation& sim) { sim.contact_store().sphere_offset.back() += 5; }},
+  };
+  int index = 0;
+  for (const auto& f : faults) {
+    const auto checkpoint = test::scratch_dir() / ("unsound_" + std::to_string(index++) + ".checkpoint");
+    {
+      Run run = test::make_run("quickstart.yaml", kShort);
+      for (int s = 0; s < 3; ++s) run.step();
+      REQUIRE_FALSE(run.simulation().contact_store().sphere_pairs.empty());
+      f.apply(run.simulation());
+      run.save_checkpoint(checkpoint);
+    }
+    Run resumed = test::make_run("quickstart.yaml", kShort);
+    INFO(f.record);
+    CHECK_THROWS_WITH(resumed.restore_checkpoint(checkpoint),
+                      Catch::Contains(checkpoint.string()) && Catch::Contains(std::string("'") + f.record + "'"));
   }
 }
 

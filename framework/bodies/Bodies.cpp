@@ -1,7 +1,10 @@
 #include "framework/bodies/Bodies.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
+#include <string_view>
+#include <utility>
 
 #include "framework/core/StateArchive.hpp"
 
@@ -9,29 +12,28 @@ namespace oobleck::bodies {
 
 void Bodies::check_restored(const StateArchive& a) const {
   const std::size_t n = id.size(), spheres = body.size();
-  const auto sized = [&](std::string_view name, std::size_t size, std::size_t want, const char* what) {
-    if (size != want) a.refuse(name, "holds ", size, " entries for ", want, " ", what);
-  };
-  sized("position", position.size(), n, "bodies");
-  sized("orientation", orientation.size(), n, "bodies");
-  sized("velocity", velocity.size(), n, "bodies");
-  sized("angular_momentum", angular_momentum.size(), n, "bodies");
-  sized("angular_velocity", angular_velocity.size(), n, "bodies");
-  sized("force_fluid", force_fluid.size(), n, "bodies");
-  sized("torque_fluid", torque_fluid.size(), n, "bodies");
-  sized("moment_fluid", moment_fluid.size(), n, "bodies");
-  sized("force", force.size(), n, "bodies");
-  sized("torque", torque.size(), n, "bodies");
-  sized("force_external", force_external.size(), n, "bodies");
-  sized("mass", mass.size(), n, "bodies");
-  sized("inertia", inertia.size(), n, "bodies");
-  sized("prescribed", prescribed.size(), n, "bodies");
-  sized("first_sphere", first_sphere.size(), n, "bodies");
-  sized("number_of_spheres", number_of_spheres.size(), n, "bodies");
-  sized("volume", volume.size(), n, "bodies");
-  sized("offset", offset.size(), spheres, "spheres");
-  sized("radius", radius.size(), spheres, "spheres");
-  sized("sphere_position", sphere_position.size(), spheres, "spheres");
+  using Sizes = std::initializer_list<std::pair<std::string_view, std::size_t>>;
+  for (const auto& [name, size] : Sizes{{"position", position.size()},
+                                        {"orientation", orientation.size()},
+                                        {"velocity", velocity.size()},
+                                        {"angular_momentum", angular_momentum.size()},
+                                        {"angular_velocity", angular_velocity.size()},
+                                        {"force_fluid", force_fluid.size()},
+                                        {"torque_fluid", torque_fluid.size()},
+                                        {"moment_fluid", moment_fluid.size()},
+                                        {"force", force.size()},
+                                        {"torque", torque.size()},
+                                        {"force_external", force_external.size()},
+                                        {"mass", mass.size()},
+                                        {"inertia", inertia.size()},
+                                        {"prescribed", prescribed.size()},
+                                        {"first_sphere", first_sphere.size()},
+                                        {"number_of_spheres", number_of_spheres.size()},
+                                        {"volume", volume.size()}})
+    if (size != n) a.refuse(name, "holds ", size, " entries for ", n, " bodies");
+  for (const auto& [name, size] :
+       Sizes{{"offset", offset.size()}, {"radius", radius.size()}, {"sphere_position", sphere_position.size()}})
+    if (size != spheres) a.refuse(name, "holds ", size, " entries for ", spheres, " spheres");
   std::size_t next = 0;  // the bodies' spheres are consecutive and in body order
   for (std::size_t b = 0; b < n; ++b) {
     if (first_sphere[b] < 0 || static_cast<std::size_t>(first_sphere[b]) != next)

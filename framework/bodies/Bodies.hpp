@@ -97,9 +97,8 @@ class Bodies {
   std::vector<Eigen::Vector3d> sphere_position;
 
  private:
-  std::int64_t next_id_ = 0;
- private:
   void check_restored(const StateArchive& archive) const;
+  std::int64_t next_id_ = 0;
 };
 
 }  // namespace oobleck::bodies

@@ -24,8 +24,8 @@
 // Friction is not in the solve: the tangential law is advanced explicitly
 // at the sub-step's start and its force enters F as a constant, so its
 // stable interval (sqrt(m_red / k_t) for a Luding spring) bounds the
-// sub-step. Its stiffness is moderate (k_t dt^2 / m_red ~ 0.04 at the
-// paper's settings and five sub-steps per fluid step), and a spring advanced
+// sub-step. Its stiffness is moderate (k_t dt^2 / m_red ~ 0.02 at the
+// paper's settings and seven sub-steps per fluid step), and a spring advanced
 // on the solved velocities V_1 instead holds the paper's dense frictional
 // suspension jammed until dt is below about 1/64 of a fluid step, where the
 // explicit strategy and this one advanced from V_0 relax it at any sub-step

@@ -97,9 +97,10 @@ class PairLaw {
     (void)pair;
     return std::numeric_limits<double>::infinity();
   }
-  /// True where the law gives its linear response (the `response` of its
-  /// slot): the implicit integration then takes the law into its solve, and
-  /// its stable interval no longer bounds the sub-step.
+  /// True where a lubrication or normal law gives its linear response (the
+  /// `response` or `stiffness` of its slot): the implicit integration then
+  /// takes the law into its solve, and its stable interval no longer bounds
+  /// the sub-step. A tangential law is never solved for.
   virtual bool linearized() const { return false; }
   /// One line for the printed pipeline.
   virtual std::string describe() const = 0;

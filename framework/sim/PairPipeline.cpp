@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/Error.hpp"
@@ -36,8 +37,8 @@ const Schema& PairPipeline::schema() {
         .at_most(2);
     s.choice("integration", {"explicit", "implicit"},
              "explicit: each law on the sub-step's starting state, the sub-steps short enough for the stiffest "
-             "law; implicit: one linearly implicit Euler step over the contact network for the laws that give "
-             "their linear response (lubrication, repulsion, Luding friction), the sub-steps set by the gaps alone")
+             "law; implicit: one linearly implicit Euler step over the contact network for lubrication and the "
+             "normal law, friction explicit, the sub-steps set by the gaps and the friction law's stable interval")
         .fallback("explicit");
     s.real("tolerance", dim::none,
            "implicit: relative residual at which the conjugate-gradient solve of the network stops")
@@ -90,10 +91,16 @@ void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
     throw InputError("modules." + slots.gate.owner() +
                      ": the friction gate works on the normal contact force, but no module gives one; add repulsion.");
   if (sim.bodies().empty()) throw InputError("modules: pair laws are set, but the scenario has no bodies.");
-  for (const PairLaw* law :
-       {static_cast<const PairLaw*>(slots.lubrication.get()), static_cast<const PairLaw*>(slots.normal.get()),
-        static_cast<const PairLaw*>(slots.tangential.get())})
-    if (law) laws_.push_back(law), range_ = std::max(range_, law->range());
+  implicit_ = own.text("integration") == "implicit";
+  // The implicit solve takes the lubrication and normal laws that give their
+  // response; every other law keeps its stable interval as a bound.
+  for (const auto& [law, solvable] : {std::pair<const PairLaw*, bool>{slots.lubrication.get(), true},
+                                      {slots.normal.get(), true},
+                                      {slots.tangential.get(), false}})
+    if (law) {
+      range_ = std::max(range_, law->range());
+      if (!(implicit_ && solvable && law->linearized())) timed_laws_.push_back(law);
+    }
   std::ostringstream text;
   if (slots.lubrication) text << "lubrication: " << slots.lubrication->describe() << "; ";
   if (slots.normal) text << "normal: " << slots.normal->describe() << "; ";
@@ -110,7 +117,6 @@ void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
   gap_fraction_ = own.real("gap_fraction");
   stiffness_fraction_ = own.real("stiffness_fraction");
   fail_on_overlap_ = own.text("overlap") == "fail";
-  implicit_ = own.text("integration") == "implicit";
   tolerance_ = own.real("tolerance");
   max_iterations_ = static_cast<int>(own.integer("max_iterations"));
   const double skin = own.has("skin") ? own.real("skin") : 0.5;
@@ -220,9 +226,8 @@ double PairPipeline::shortest_wanted(const bodies::Bodies& b, std::size_t first,
       shortest = std::min(shortest, dt);
     }
     if (p.gap < range_)
-      for (const PairLaw* law : laws_)
-        if (!(implicit_ && law->linearized()))
-          shortest = std::min(shortest, stiffness_fraction_ * law->stable_interval(p));
+      for (const PairLaw* law : timed_laws_)
+        shortest = std::min(shortest, stiffness_fraction_ * law->stable_interval(p));
   }
   return shortest;
 }
@@ -347,8 +352,8 @@ void PairPipeline::evaluate_network(Simulation& sim) {
   std::ptrdiff_t first_overlap = 0;
   // A step that closes a gap by more than gap_fraction of it, at the solved
   // velocities or at those the bodies reach under the loads the laws give
-  // there (a friction contact that slides, a layer that lets go), is taken
-  // again, shorter.
+  // there (a layer that lets go), is taken again, shorter, from the same
+  // friction history.
   history_before_.assign(store.history.begin(), store.history.end());
   for (bool retake = false;; retake = true) {
     if (retake) std::copy(history_before_.begin(), history_before_.end(), store.history.begin());

@@ -20,16 +20,17 @@
 //   every body sums its own spheres' pairs, so results do not depend on the
 //   thread count). An implicit lubrication law runs in a second pass, on the
 //   velocities the bodies reach under all other loads.
-// integration: explicit (above) or implicit. Implicit takes every law that
-//   gives its linear response (PairLaw::linearized) into one linearly
-//   implicit Euler step of the bodies' velocities over the contact network
-//   (ImplicitNetwork.hpp): the loads at the sub-step's start and their
-//   responses give (M + dt J^T C J) dV = dt F, solved by conjugate gradients;
-//   the laws are then evaluated on V_1 = V_0 + dV (lubrication on V_1, the
-//   normal load at h_0 plus dt k_n u_1 with u_1 the approach speed, the
-//   tangential law advancing its spring with V_1, the gate kept from the
-//   start), so the bodies receive the loads of the solve. Those laws' stable
-//   intervals then no longer bound the sub-step: the gap criterion does.
+// integration: explicit (above) or implicit. Implicit takes the lubrication
+//   and normal laws that give their linear response (PairLaw::linearized)
+//   into one linearly implicit Euler step of the bodies' velocities over the
+//   contact network (ImplicitNetwork.hpp): the loads at the sub-step's start
+//   and their responses give (M + dt J^T C J) dV = dt F, solved by conjugate
+//   gradients; those laws are then evaluated on V_1 = V_0 + dV (lubrication
+//   on V_1, the normal load at h_0 plus dt k_n u_1 with u_1 the approach
+//   speed), so the bodies receive the loads of the solve, and their stable
+//   intervals no longer bound the sub-step. The gate and the tangential law
+//   act at the sub-step's start, as under explicit integration, and the
+//   tangential law's stable interval still bounds the sub-step.
 #include <memory>
 #include <vector>
 
@@ -117,7 +118,7 @@ class PairPipeline final : public Module {
   std::vector<Eigen::Vector3d> image_velocity_;  // per pair: velocity of j's image (Lees-Edwards) over j's
   std::vector<PairLoad> lubrication_loads_;      // per pair, implicit pass
   std::vector<Eigen::Vector3d> predicted_;  // per body: held accelerations (plan), predicted velocities (implicit pass)
-  std::vector<const PairLaw*> laws_;        // the filled slots with a range (for planning)
+  std::vector<const PairLaw*> timed_laws_;  // the laws whose stable interval bounds the sub-step
   // implicit integration
   ImplicitNetwork network_;
   std::vector<PairLoad> normal_loads_, friction_loads_;  // per pair: the normal law's at h_0, friction's at V_0

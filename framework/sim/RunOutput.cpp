@@ -5,9 +5,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
-
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include "framework/core/AtomicFile.hpp"

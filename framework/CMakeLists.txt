@@ -24,8 +24,8 @@ add_custom_target(oobleck_layering
 
 oobleck_layer(core
   SOURCES
-    core/AtomicFile.cpp core/BlockAverage.cpp core/ConfigNode.cpp core/Dimension.cpp core/Domain.cpp
-    core/Plugins.cpp core/Quantity.cpp core/Registry.cpp core/Scenario.cpp core/Schema.cpp
+    core/AtomicFile.cpp core/BlockAverage.cpp core/ConfigNode.cpp core/Dimension.cpp core/Domain.cpp core/Memory.cpp
+    core/Plugins.cpp core/Progress.cpp core/Quantity.cpp core/Registry.cpp core/Scenario.cpp core/Schema.cpp
     core/StateArchive.cpp core/Timeseries.cpp core/Units.cpp
   LAYERS Eigen3::Eigen yaml-cpp
   PRIVATE ${CMAKE_DL_LIBS})

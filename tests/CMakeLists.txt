@@ -41,6 +41,7 @@ add_executable(oobleck_tests
   physics/test_taylor_green.cpp
   regression/test_scenarios.cpp
   regression/test_restart.cpp
+  regression/test_hostile_input.cpp
 )
 target_link_libraries(oobleck_tests PRIVATE oobleck_framework oobleck_modules Catch2::Catch2 ${HDF5_C_LIBRARIES})
 target_include_directories(oobleck_tests PRIVATE ${HDF5_INCLUDE_DIRS})
@@ -58,18 +59,21 @@ add_dependencies(oobleck_tests oobleck probe_plugin clash_plugin abi_mismatch_pl
                  rolling_friction)
 
 # ctest -j runs tests side by side: one OpenMP thread each, so that they do
-# not oversubscribe the cores (the threaded paths are run by the CLI tests).
-catch_discover_tests(oobleck_tests TEST_SPEC "~[slow]" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+# not oversubscribe the cores (the threaded paths are run by the CLI tests and
+# by the tests that set their own thread count). The ThreadSanitizer build
+# (tools/sanitize thread) runs every test on 2.
+set(OOBLECK_TEST_THREADS 1 CACHE STRING "OpenMP threads of each test")
+catch_discover_tests(oobleck_tests TEST_SPEC "~[slow]" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
 catch_discover_tests(oobleck_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " PROPERTIES LABELS slow ENVIRONMENT
-                     "OMP_NUM_THREADS=1")
+                     "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
 
 # The Python tools end to end (tools/sweep, tools/rheology, tools/speed_accuracy, tools/bench_ab).
 add_test(NAME "tools: a sweep collects its runs and tools/rheology draws the paper's figures"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties("tools: a sweep collects its runs and tools/rheology draws the paper's figures"
-                     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+                     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
 add_test(NAME "tools: speed_accuracy charts error against wall time"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_speed_accuracy.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties("tools: speed_accuracy charts error against wall time" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+set_tests_properties("tools: speed_accuracy charts error against wall time" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
 add_test(NAME "tools: bench_ab alternates builds and reports each phase's median and range"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_ab.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})

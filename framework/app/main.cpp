@@ -14,6 +14,7 @@
 #include "bench/FluidBench.hpp"
 #include "framework/app/CommandLine.hpp"
 #include "framework/core/Error.hpp"
+#include "framework/core/Progress.hpp"
 #include "framework/core/Registry.hpp"
 #include "framework/core/Schema.hpp"
 #include "framework/sim/Run.hpp"
@@ -169,6 +170,7 @@ int dispatch(const CommandLine& cl) {
 
 int main(int argc, char** argv) {
   spdlog::set_pattern("[oobleck %l] %v");
+  oobleck::set_progress_reporter([](const std::string& line) { spdlog::info("{}", line); });
   try {
     return oobleck::app::dispatch(oobleck::app::parse_command_line(argc, argv));
   } catch (const oobleck::InputError& e) {

@@ -53,17 +53,6 @@ bool NeighbourList::update(const Bodies& bodies, const Domain& domain, double ti
   return true;
 }
 
-void NeighbourList::build_all_pairs(const Bodies& bodies, const Domain& domain, double time) {
-  const std::size_t n = bodies.sphere_count();
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (bodies.body[i] == bodies.body[j]) continue;
-      const double d = domain.separation(bodies.sphere_position[i], bodies.sphere_position[j], time).norm();
-      if (d - bodies.radius[i] - bodies.radius[j] < range_ + skin_)
-        pairs_.emplace_back(static_cast<int>(i), static_cast<int>(j));
-    }
-}
-
 void NeighbourList::build(const Bodies& bodies, const Domain& domain, double time) {
   ++builds_;
   pairs_.clear();
@@ -73,15 +62,13 @@ void NeighbourList::build(const Bodies& bodies, const Domain& domain, double tim
   const std::size_t n = bodies.sphere_count();
   if (n < 2) return;
 
-  // Cells at least one interaction length wide; too few cells: all pairs.
+  // Cells at least one interaction length wide. Along an axis of one or two
+  // cells the scan below meets a cell more than once (wrapped); the duplicate
+  // pairs go with the others at the end.
   const Eigen::Vector3d L = domain.length();
   const double reach = 2.0 * max_radius(bodies) + range_ + skin_;
   std::array<int, 3> cells{};
   for (int a = 0; a < 3; ++a) cells[static_cast<std::size_t>(a)] = std::max(1, static_cast<int>(L[a] / reach));
-  if (cells[0] < 3 || cells[1] < 3 || cells[2] < 3) {
-    build_all_pairs(bodies, domain, time);
-    return;
-  }
   const Eigen::Vector3d size(L.x() / cells[0], L.y() / cells[1], L.z() / cells[2]);
   auto cell_of = [&](Eigen::Vector3d x) {
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
@@ -136,7 +123,7 @@ void NeighbourList::build(const Bodies& bodies, const Domain& domain, double tim
         }
       }
   }
-  // A pair can be met from two scanned cells when the shifted row wraps: keep one.
+  // A pair can be met from two scanned cells when a row wraps: keep one.
   std::sort(pairs_.begin(), pairs_.end());
   pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
 }

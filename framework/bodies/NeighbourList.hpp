@@ -42,7 +42,6 @@ class NeighbourList {
   double skin() const { return skin_; }
 
  private:
-  void build_all_pairs(const Bodies& bodies, const Domain& domain, double time);
 
   double range_, skin_;
   std::vector<std::pair<int, int>> pairs_;

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "framework/bodies/NeighbourList.hpp"
 #include "framework/core/Error.hpp"
+#include "framework/core/Progress.hpp"
 
 namespace oobleck::bodies {
 namespace {
@@ -73,6 +75,7 @@ PackingResult pack(Bodies& b, const Domain& domain, double gap, std::mt19937_64&
   int since_negative = 0;
   std::vector<Eigen::Vector3d> v(b.size(), Eigen::Vector3d::Zero()), w(b.size(), Eigen::Vector3d::Zero());
   PackingResult result;
+  ProgressTimer progress;
   for (long it = 0; it < max_iterations; ++it) {
     list.update(b, domain, 0.0);
     // The extra 1e-9 relative margin makes the final gaps at least `gap`.
@@ -81,6 +84,13 @@ PackingResult pack(Bodies& b, const Domain& domain, double gap, std::mt19937_64&
     if (worst <= tolerance) {
       result.converged = true;
       break;
+    }
+    if (progress.due()) {
+      std::ostringstream line;
+      line.precision(3);
+      line << "packing " << b.size() << " bodies: relaxation step " << it << " of at most " << max_iterations
+           << ", largest overlap " << worst / mean_radius << " mean radii";
+      report_progress(line.str());
     }
     double power = 0.0, vnorm = 0.0, fnorm = 0.0;
     for (std::size_t i = 0; i < b.size(); ++i) {

@@ -85,16 +85,9 @@ StateArchive StateArchive::read(const std::filesystem::path& path) {
 }
 
 void StateArchive::write(const std::filesystem::path& path) const {
+  const std::uint64_t header[2] = {static_cast<std::uint64_t>(data_.size()), checksum(data_.data(), data_.size())};
   AtomicFile file(path);
-  {
-    std::ofstream out(file.temporary(), std::ios::binary | std::ios::trunc);
-    const std::uint64_t header[2] = {static_cast<std::uint64_t>(data_.size()), checksum(data_.data(), data_.size())};
-    out.write(kMagic.data(), static_cast<std::streamsize>(kMagic.size()));
-    out.write(reinterpret_cast<const char*>(header), sizeof(header));
-    out.write(data_.data(), static_cast<std::streamsize>(data_.size()));
-    out.close();
-    if (!out) throw RunError("cannot write the checkpoint '" + file.temporary().string() + "'");
-  }
+  file.write({kMagic, {reinterpret_cast<const char*>(header), sizeof(header)}, {data_.data(), data_.size()}});
   file.commit();
 }
 

@@ -45,6 +45,17 @@ Units Units::from_config(const ConfigNode& units, const ConfigNode& fluid) {
   Units u;
   if (units.given("dx")) {
     u = physical(units.quantity("dx").value, tau, fluid.quantity("viscosity").value, fluid.quantity("density").value);
+    // Conversions raise the scales to small powers: keep them far from under- and overflow.
+    const std::pair<const char*, double> scales[] = {{"time step dt", u.dt_},
+                                                     {"cell mass density dx^3", u.density_ * u.dx_ * u.dx_ * u.dx_}};
+    for (const auto& [what, scale] : scales)
+      if (!(scale > 1e-100 && scale < 1e100)) {
+        std::ostringstream m;
+        m << "the lattice " << what << " = " << scale
+          << " (SI) that units.dx, units.tau, fluid.viscosity and fluid.density give is outside 1e-100 to 1e100; "
+             "no fluid has such a viscosity or density: check their values and units.";
+        throw InputError(m.str());
+      }
   } else {
     for (const char* key : {"viscosity", "density"})
       if (fluid.given(key))

@@ -23,9 +23,12 @@ Handle parents_created() {
 
 }  // namespace
 
-Hdf5File::Hdf5File(const std::filesystem::path& path) : name_(path.string()) {
+Hdf5File::Hdf5File(std::string name) : name_(std::move(name)) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported as exceptions instead
-  file_ = H5Fcreate(name_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const Handle access{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+  constexpr std::size_t kGrowth = std::size_t{1} << 22;  // the memory image grows by 4 MiB
+  if (access.id < 0 || H5Pset_fapl_core(access.id, kGrowth, false) < 0) fail("cannot set up the in-memory file");
+  file_ = H5Fcreate(name_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.id);
   if (file_ < 0) fail("cannot create the file");
 }
 
@@ -33,12 +36,13 @@ Hdf5File::~Hdf5File() {
   if (file_ >= 0) H5Fclose(file_);
 }
 
-void Hdf5File::close() {
-  if (file_ >= 0 && H5Fclose(file_) < 0) {
-    file_ = -1;
-    fail("cannot close (flush) the file");
-  }
-  file_ = -1;
+void Hdf5File::save(AtomicFile& file) {
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) fail("cannot flush the file");
+  const ssize_t size = H5Fget_file_image(file_, nullptr, 0);
+  if (size < 0) fail("cannot take the file's image");
+  std::string image(static_cast<std::size_t>(size), '\0');
+  if (H5Fget_file_image(file_, image.data(), image.size()) != size) fail("cannot take the file's image");
+  file.write({image});
 }
 
 void Hdf5File::fail(const std::string& what) const { throw RunError("HDF5 output '" + name_ + "': " + what + "."); }

@@ -2,20 +2,24 @@
 // A thin RAII wrapper over the HDF5 C API for what oobleck writes: groups,
 // contiguous numeric datasets of any rank, a string dataset, and scalar
 // attributes. Every HDF5 failure becomes a RunError naming the file and path.
+// The file is built in memory (HDF5's core driver) and its bytes are written
+// out by save(): HDF5 itself never meets a failing disk, whose half-written
+// files its library shutdown cannot close.
 #include <hdf5.h>
 
 #include <cstdint>
-#include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "framework/core/AtomicFile.hpp"
 
 namespace oobleck::io {
 
 class Hdf5File {
  public:
-  /// Creates (truncates) the file.
-  explicit Hdf5File(const std::filesystem::path& path);
+  /// An empty file in memory; `name` is what errors call it.
+  explicit Hdf5File(std::string name);
   ~Hdf5File();
   Hdf5File(const Hdf5File&) = delete;
   Hdf5File& operator=(const Hdf5File&) = delete;
@@ -30,8 +34,9 @@ class Hdf5File {
   void attribute(const std::string& path, const std::string& name, double value);
   void attribute(const std::string& path, const std::string& name, const std::string& value);
 
-  /// Flushes and closes; errors surface here rather than in the destructor.
-  void close();
+  /// The file's bytes as they would be on disk, written through `file`
+  /// (not yet committed).
+  void save(AtomicFile& file);
 
  private:
   void drop_attribute(const std::string& path, const std::string& name);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "framework/core/Error.hpp"
+#include "framework/core/Memory.hpp"
 #include "framework/core/Plugins.hpp"
 #include "framework/core/Registry.hpp"
 #include "framework/core/StateArchive.hpp"
@@ -94,7 +95,8 @@ long checked_steps(const ConfigNode& run, double length) {
   if (!(length <= kLongestRun)) {
     const char* key = run.given("steps") ? "steps" : run.given("time") ? "time" : "strain";
     std::ostringstream m;
-    m << "asks for " << length << " fluid steps, more than the " << kLongestRun
+    m << "asks for " << length << " fluid steps" << (run.given("strain") ? " (the strain over domain.shear_rate)" : "")
+      << ", more than the " << kLongestRun
       << " a run may take; give a shorter run, or run.max_steps to Stokes-rescale a slow shear.";
     run.fail(key, m.str());
   }
@@ -260,8 +262,10 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
       if (g.name.starts_with("Mach") && g.limit && !(g.value <= kMachRefusal * *g.limit)) {
         std::ostringstream m;
         m << source->file << ": " << g.name << " = " << g.value << " (" << g.meaning << ") is more than "
-          << kMachRefusal << " times units.mach_limit = " << *g.limit
-          << ": the lattice cannot carry that flow. Lower the shear rate or the driving force, or refine units.dx.";
+          << kMachRefusal << " times units.mach_limit = " << *g.limit << ": the lattice cannot carry that flow. Lower "
+          << (g.name == "Mach_shear" ? "domain.shear_rate"
+                                     : "modules.fluid_lbm.body_force or the initial flow's amplitude")
+          << ", or refine units.dx.";
         throw InputError(m.str());
       }
   scheduler_ = std::make_unique<Scheduler>(std::move(built));
@@ -272,6 +276,20 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
                                              " asks for fluid snapshots, but the scenario has no fluid module.");
   if (snapshot_every_ > 0) {
     const auto frames = static_cast<std::size_t>(sim.clock().total_steps / snapshot_every_ + 2);
+    double per_frame =
+        sizeof(double) * (bodies::Snapshots::kBodyValues * static_cast<double>(sim.bodies().size()) +
+                          bodies::Snapshots::kSphereValues * static_cast<double>(sim.bodies().sphere_count()));
+    if (fluid_stride > 0) {
+      const auto c = sim.lattice().cells();
+      per_frame += 3.0 * sizeof(double) * std::ceil(c[0] / static_cast<double>(fluid_stride)) *
+                   std::ceil(c[1] / static_cast<double>(fluid_stride)) *
+                   std::ceil(c[2] / static_cast<double>(fluid_stride));
+    }
+    refuse_beyond_memory(
+        static_cast<double>(frames) * per_frame,
+        "keeping " + std::to_string(frames) + " snapshots (output.snapshot_every = " + std::to_string(snapshot_every_) +
+            ")",
+        "raise output.snapshot_every" + std::string(fluid_stride > 0 ? " or output.snapshot_fluid_stride." : "."));
     if (!sim.bodies().empty()) sim.snapshots().reserve(frames, sim.bodies());
     if (fluid_stride > 0) sim.fluid_samples().reserve(frames, sim.lattice(), fluid_stride);
     record_snapshot();

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <list>
 
 #include "framework/core/AtomicFile.hpp"
 #include "framework/core/BlockAverage.hpp"
@@ -228,17 +229,6 @@ std::vector<XdmfFrame> write_fluid_samples(Hdf5File& h5, const Simulation& sim) 
   return frames;
 }
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  AtomicFile file(path);
-  {
-    std::ofstream out(file.temporary());
-    out << text;
-    out.close();
-    if (!out) throw RunError("cannot write " + file.temporary().string());
-  }
-  file.commit();
-}
-
 Json summary(const Run& run) {
   const Simulation& sim = run.simulation();
   const Units& u = sim.units();
@@ -394,10 +384,17 @@ RunFiles write_run_output(const Run& run, const std::filesystem::path& directory
   RunFiles files{
       directory / (run.name() + ".h5"), directory / (run.name() + ".xdmf"), directory / "summary.json", {}, {}};
   const bool fields = run.write_fields() && sim.has_lattice();
+  // Every file is written under its temporary name first and renamed only once
+  // all are complete, summary.json last: a failed write (a full disk) leaves
+  // the previous output as it was.
+  std::list<AtomicFile> staged;
+  const auto stage_text = [&staged](const std::filesystem::path& path, const std::string& text) {
+    staged.emplace_back(path).write({text});
+  };
   std::vector<XdmfFrame> frames, fluid_frames;
   {
-    AtomicFile file(files.hdf5);
-    Hdf5File h5(file.temporary());
+    AtomicFile& file = staged.emplace_back(files.hdf5);
+    Hdf5File h5(files.hdf5.string());  // built in memory, then written through `file`
     h5.write_text("/config", run.resolved_config());
     write_units(h5, sim);
     if (!sim.timeseries().empty()) write_timeseries(h5, sim);
@@ -405,28 +402,30 @@ RunFiles write_run_output(const Run& run, const std::filesystem::path& directory
     if (!sim.bodies().empty()) write_bodies(h5, sim);
     if (sim.snapshots().frames() > 0) frames = write_snapshots(h5, sim);
     if (sim.fluid_samples().frames() > 0) fluid_frames = write_fluid_samples(h5, sim);
-    h5.close();
-    file.commit();
+    h5.save(file);
   }
   if (fields) {
     const std::vector<XdmfField> fields{{"velocity", "/fields/velocity", 3},
                                         {"density", "/fields/density", 1},
                                         {"viscous_stress", "/fields/viscous_stress", 6}};
-    write_text(files.xdmf, io::xdmf_fields(files.hdf5.filename().string(), sim.lattice().cells(), "/fields/coordinates",
-                                       fields, sim.units().to_si(sim.clock().time(), dim::time)));
+    stage_text(files.xdmf, io::xdmf_fields(files.hdf5.filename().string(), sim.lattice().cells(), "/fields/coordinates",
+                                           fields, sim.units().to_si(sim.clock().time(), dim::time)));
   } else {
     files.xdmf.clear();
   }
   if (!frames.empty()) {
     files.bodies_xdmf = directory / (run.name() + "_bodies.xdmf");
-    write_text(files.bodies_xdmf, io::xdmf_snapshots(files.hdf5.filename().string(), frames, sim.snapshots().spheres()));
+    stage_text(files.bodies_xdmf,
+               io::xdmf_snapshots(files.hdf5.filename().string(), frames, sim.snapshots().spheres()));
   }
   if (!fluid_frames.empty()) {
     files.fluid_xdmf = directory / (run.name() + "_fluid.xdmf");
-    write_text(files.fluid_xdmf, io::xdmf_fluid_snapshots(files.hdf5.filename().string(), fluid_frames,
-                                                      sim.fluid_samples().points(), "/snapshots/fluid_coordinates"));
+    stage_text(files.fluid_xdmf,
+               io::xdmf_fluid_snapshots(files.hdf5.filename().string(), fluid_frames, sim.fluid_samples().points(),
+                                        "/snapshots/fluid_coordinates"));
   }
-  write_text(files.summary, summary(run).dump());
+  stage_text(files.summary, summary(run).dump());
+  for (AtomicFile& file : staged) file.commit();
   return files;
 }
 

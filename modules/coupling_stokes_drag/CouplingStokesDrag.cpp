@@ -34,10 +34,14 @@ void CouplingStokesDrag::configure(const ConfigNode& own, Simulation& sim) {
   const bodies::Bodies& b = sim.bodies();
   for (std::size_t i = 0; i < b.size(); ++i) {
     const double relaxation = b.mass[i] / (6.0 * std::numbers::pi * eta_ * b.equivalent_radius(static_cast<int>(i)));
-    if (!b.prescribed[i] && relaxation < 1.0)
-      own.fail("", "cannot be stepped explicitly: body " + std::to_string(i) + " loses its velocity to drag in " +
-                       std::to_string(relaxation) +
-                       " fluid steps (m / 6 pi eta a), less than one; use denser bodies or a lower units.tau.");
+    if (!b.prescribed[i] && relaxation < 1.0) {
+      std::ostringstream m;
+      m << "cannot be stepped explicitly: body " << i << " (radius " << b.equivalent_radius(static_cast<int>(i))
+        << " dx) loses its velocity to drag in " << relaxation
+        << " fluid steps (m / 6 pi eta a), less than one; use larger bodies or a larger modules.shape_clumps.density, "
+           "or a lower units.tau.";
+      own.fail("", m.str());
+    }
   }
 }
 

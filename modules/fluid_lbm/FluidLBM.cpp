@@ -1,12 +1,10 @@
 #include "modules/fluid_lbm/FluidLBM.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <sstream>
 
 #include "framework/core/ConfigNode.hpp"
-#include "framework/core/Error.hpp"
+#include "framework/core/Memory.hpp"
 #include "framework/core/Registry.hpp"
 #include "framework/fluid/Fields.hpp"
 #include "framework/fluid/StreamCollide.hpp"
@@ -72,15 +70,10 @@ void FluidLBM::configure(const ConfigNode& own, Simulation& sim) {
   {  // the populations (two copies) and the fields, against the machine's memory
     const auto c = domain.cells();
     const double cells = (c[0] + 2.0) * (c[1] + 2.0) * (c[2] + 2.0);
-    const double bytes = cells * (2.0 * stencil.q + 8.0) * sizeof(double);
-    const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
-    if (memory > 0.0 && bytes > memory) {
-      std::ostringstream m;
-      m << "the lattice of " << c[0] << " x " << c[1] << " x " << c[2] << " cells (" << stencil.name << ") needs about "
-        << bytes / (1u << 30) << " GiB, more than this machine's " << memory / (1u << 30)
-        << " GiB; choose fewer domain.cells or a coarser units.dx.";
-      throw InputError(m.str());
-    }
+    std::ostringstream what;
+    what << "the lattice of " << c[0] << " x " << c[1] << " x " << c[2] << " cells (" << stencil.name << ")";
+    refuse_beyond_memory(cells * (2.0 * stencil.q + 8.0) * sizeof(double), what.str(),
+                         "choose fewer domain.cells or a coarser units.dx.");
   }
   fluid::Lattice& lattice = sim.create_lattice(stencil, model);
   fluid::initialize_equilibrium(lattice, make_initial_flow(spec, domain));

@@ -7,6 +7,7 @@
 #include "framework/contacts/Coordination.hpp"
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/Error.hpp"
+#include "framework/core/Memory.hpp"
 #include "framework/core/Registry.hpp"
 #include "framework/core/StateArchive.hpp"
 #include "framework/fluid/Fields.hpp"
@@ -156,6 +157,10 @@ void Observers::configure(const ConfigNode& own, Simulation& sim) {
     pair_gaps_.reserve(rows);
     pair_forces_.reserve(rows);
   }
+  refuse_beyond_memory(
+      static_cast<double>(rows) * sizeof(double) * static_cast<double>(ts.columns().size() + 3),
+      "the time series of " + std::to_string(rows) + " rows (modules.observers.every = " + std::to_string(every_) + ")",
+      "raise modules.observers.every.");
   ts.reserve(rows);
 }
 

@@ -29,7 +29,10 @@ const Schema& ShapeClumps::schema() {
         .fallback("0.6")
         .at_least(0)
         .at_most(1);
-    clump->integer("templates", "distinct random clump shapes, shared among the bodies").fallback("16").at_least(1).at_most(4096);
+    clump->integer("templates", "distinct random clump shapes, shared among the bodies")
+        .fallback("16")
+        .at_least(1)
+        .at_most(4096);
     clump->real("tolerance", dim::none, "relative accuracy of the mass properties").fallback("1e-4").above(0);
     auto rod = std::make_shared<Schema>("Rods: equal spheres on a line.");
     rod->integer("spheres", "spheres per rod").fallback("5").at_least(1).at_most(256);
@@ -78,6 +81,8 @@ constexpr Phase kPhases[] = {Phase::integrate, Phase::constraints};
 /// Most bodies a packing may make (a typo in the radius or the box would
 /// otherwise fill the memory before the packer starts).
 constexpr double kMostPackedBodies = 5e6;
+/// The densest packing of equal spheres, pi / sqrt(18) (Kepler; Hales 2005).
+constexpr double kDensestPacking = 0.7405;
 
 /// Refuses given bodies whose spheres overlap those of another body, naming
 /// the first such pair (by index in the list or file, from 0) and the key.
@@ -86,12 +91,13 @@ void refuse_overlaps(const bodies::Bodies& b, const Domain& domain, const char* 
   list.build(b, domain, 0.0);
   for (const auto& [i, j] : list.pairs()) {
     const auto si = static_cast<std::size_t>(i), sj = static_cast<std::size_t>(j);
-    const double gap = domain.separation(b.sphere_position[si], b.sphere_position[sj], 0.0).norm() - b.radius[si] -
-                       b.radius[sj];
+    const double gap =
+        domain.separation(b.sphere_position[si], b.sphere_position[sj], 0.0).norm() - b.radius[si] - b.radius[sj];
     if (gap < 0.0) {
       std::ostringstream m;
       m << "modules.shape_clumps." << key << ": bodies " << b.body[si] << " and " << b.body[sj]
-        << " overlap (surface gap " << gap << " dx); given bodies must not overlap.";
+        << " overlap (surface gap " << gap << " dx at radii " << b.radius[si] << " and " << b.radius[sj]
+        << "); given bodies must not overlap: check their positions and radius.";
       throw InputError(m.str());
     }
   }
@@ -204,6 +210,18 @@ void ShapeClumps::configure(const ConfigNode& own, Simulation& sim) {
                                     std::to_string(expected) + " bodies, more than the " +
                                     std::to_string(kMostPackedBodies) +
                                     " a packing may hold; use a larger radius or a smaller box.");
+    if (!(target >= 0.5 * make_shape(a, 0).volume))
+      p.fail("volume_fraction", "= " + std::to_string(p.real("volume_fraction")) +
+                                    " holds less than half a body of radius " + std::to_string(a) +
+                                    " in this box; give a larger volume_fraction (or a smaller radius).");
+    // With the gap, every body fills the volume of one grown by gap / 2: past
+    // the densest packing of spheres no packing exists.
+    const double gap = p.real("gap"), smallest = a - 3.0 * sigma;
+    if (!(gap >= 0.0 && p.real("volume_fraction") * std::pow(1.0 + 0.5 * gap / smallest, 3) < kDensestPacking))
+      p.fail("gap", "= " + std::to_string(gap) + " at volume_fraction " + std::to_string(p.real("volume_fraction")) +
+                        " and smallest radius " + std::to_string(smallest) +
+                        " leaves no packing: bodies grown by half the gap would fill more than " +
+                        std::to_string(kDensestPacking) + " of the box. Give a gap of a few hundredths of the radius.");
     std::normal_distribution<double> gauss(0.0, 1.0);
     std::vector<double> radii;
     double volume = 0.0;
@@ -214,7 +232,7 @@ void ShapeClumps::configure(const ConfigNode& own, Simulation& sim) {
     }
     const double k = std::cbrt(target / volume);  // exact fraction: scale every radius alike
     for (std::size_t i = 0; i < radii.size(); ++i) store.add(make_shape(k * radii[i], i), density, {});
-    const bodies::PackingResult packed = bodies::pack(store, domain, p.real("gap"), rng);
+    const bodies::PackingResult packed = bodies::pack(store, domain, gap, rng);
     if (p.text("motion") == "affine") start_affine(store, domain, p);
     what << store.size() << " bodies packed to phi = " << p.real("volume_fraction") << " (radii scaled by " << k
          << ", smallest gap " << packed.smallest_gap << ", " << packed.iterations << " FIRE steps)";

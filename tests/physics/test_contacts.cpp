@@ -261,7 +261,8 @@ TEST_CASE("turning a sticking pair rigidly keeps the spring's length", "[physics
   CHECK(std::abs(h.spring.norm() - length) <= 1e-12 * length);
 }
 
-TEST_CASE("adaptive sub-steps hold a pair at 100 sigma_0 apart; one sub-step lets it overlap", "[physics][contacts]") {
+TEST_CASE("adaptive sub-steps hold a pair at 100 sigma_0 apart, and one sub-step lets it overlap",
+          "[physics][contacts]") {
   // Pushed at 100 F_CL (a stress of 100 sigma_0 = 100 F_CL / (6 pi a^2) on the pair).
   // Lubrication slows the approach as in a suspension; explicitly
   // integrated, its relaxation time m h / (6 pi eta a_eff^2) is what the

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -137,7 +138,8 @@ TEST_CASE("a damaged checkpoint is refused naming the file, never restarted from
     const char* expected;
   };
   std::vector<Damage> damages;
-  for (const std::size_t at : {header + 3, header + 12, header + 30, good.size() / 3, good.size() / 2, good.size() - 1}) {
+  for (const std::size_t at :
+       {header + 3, header + 12, header + 30, good.size() / 3, good.size() / 2, good.size() - 1}) {
     std::string flipped = good;
     flipped[at] = static_cast<char>(flipped[at] ^ 0x10);
     damages.push_back({"a changed byte", flipped, "damaged"});
@@ -194,7 +196,8 @@ TEST_CASE("SIGTERM leaves a checkpoint and whole output, and the run goes on fro
   std::filesystem::remove_all(out);
   const std::string run = "run " + test::scenario("quickstart.yaml").string() + " --threads 1 --out " + out.string() +
                           " --set run.strain=0.8";
-  const auto stopped = test::run_oobleck(run, "timeout --preserve-status -s TERM 2 ");
+  // Signalled once it has stepped (its first progress line), however slow the build.
+  const auto stopped = test::run_oobleck_signalled(run + " --set run.progress_interval=0.2", "] step ", SIGTERM);
   INFO(stopped.output);
   REQUIRE(stopped.status == 128 + 15);
   CHECK(stopped.output.find("stopped by signal 15") != std::string::npos);
@@ -213,6 +216,37 @@ TEST_CASE("SIGTERM leaves a checkpoint and whole output, and the run goes on fro
   CHECK(text.find("\"steps\": 802") != std::string::npos);
   CHECK(text.find("\"complete\": true") != std::string::npos);
   CHECK(std::filesystem::exists(out / "quickstart_bodies.xdmf"));  // the snapshots, for ParaView
+}
+
+TEST_CASE("a full disk stops a run with exit 1 naming the checkpoint, and the previous checkpoint stays whole",
+          "[restart][cli]") {
+  const auto out = test::scratch_dir() / "full_disk";
+  std::filesystem::remove_all(out);
+  const std::string run = "run " + test::scenario("quickstart.yaml").string() + " --threads 1 --out " + out.string();
+  const auto first = test::run_oobleck(run + " --set \"run={steps: 20}\"");
+  INFO(first.output);
+  REQUIRE(first.status == 0);
+  const auto checkpoint = out / "quickstart.checkpoint";
+  const auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string before = slurp(checkpoint), summary = slurp(out / "summary.json");
+
+  // Files may grow to 1 MB (the shell counts in blocks of 512 or 1024 bytes):
+  // the next checkpoint, several MB, cannot be written.
+  const auto full = test::run_oobleck(
+      run + " --set \"run={steps: 60}\" --set output.checkpoint_every=20 --restart " + checkpoint.string(),
+      "trap '' XFSZ; ulimit -f 1024; ");
+  INFO(full.output);
+  CHECK(full.status == 1);
+  CHECK_THAT(full.output, Catch::Contains("failed at step 40") &&
+                              Catch::Contains("cannot write '" + checkpoint.string() + "'") &&
+                              Catch::Contains("previous file is kept"));
+  CHECK(slurp(checkpoint) == before);
+  CHECK(slurp(out / "summary.json") == summary);
+  for (const auto& entry : std::filesystem::directory_iterator(out))
+    CHECK(entry.path().string().find(".tmp") == std::string::npos);
 }
 
 TEST_CASE("a second run into the same output folder is refused while the first holds it", "[restart][cli]") {
@@ -241,9 +275,10 @@ TEST_CASE("a second run into the same output folder is refused while the first h
 TEST_CASE("SIGHUP stops a run with its checkpoint like SIGTERM", "[restart][cli]") {
   const auto out = test::scratch_dir() / "sighup";
   std::filesystem::remove_all(out);
-  const auto stopped = test::run_oobleck("run " + test::scenario("quickstart.yaml").string() +
-                                             " --threads 1 --out " + out.string() + " --set run.strain=0.8",
-                                         "timeout --preserve-status -s HUP 2 ");
+  const auto stopped =
+      test::run_oobleck_signalled("run " + test::scenario("quickstart.yaml").string() + " --threads 1 --out " +
+                                      out.string() + " --set run.strain=0.8 --set run.progress_interval=0.2",
+                                  "] step ", SIGHUP);
   INFO(stopped.output);
   CHECK(stopped.status == 128 + 1);
   CHECK(stopped.output.find("stopped by signal 1") != std::string::npos);

@@ -1,6 +1,8 @@
 #include "tests/support/TestSupport.hpp"
 
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -75,13 +77,38 @@ std::string num(double value) {
 }
 
 CommandResult run_oobleck(const std::string& arguments, const std::string& prefix) {
-  const std::string command = prefix + (binary_dir() / "oobleck").string() + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
+  return run_oobleck_signalled(arguments, "", 0, prefix);
+}
+
+CommandResult run_oobleck_signalled(const std::string& arguments, const std::string& marker, int signal,
+                                    const std::string& prefix) {
+  const std::string command = prefix + "exec " + (binary_dir() / "oobleck").string() + " " + arguments + " 2>&1";
+  int pipe_fds[2];
+  if (::pipe(pipe_fds) != 0) return {-1, "pipe failed"};
+  const pid_t pid = ::fork();
+  if (pid < 0) return {-1, "fork failed"};
+  if (pid == 0) {
+    ::dup2(pipe_fds[1], STDOUT_FILENO);
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(pipe_fds[1]);
+  FILE* out = ::fdopen(pipe_fds[0], "r");
   std::string output;
+  bool signalled = signal == 0;
   std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe)) output += buffer.data();
-  const int status = pclose(pipe);
+  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), out)) {
+    output += buffer.data();
+    if (!signalled && output.find(marker) != std::string::npos) {
+      ::kill(pid, signal);
+      signalled = true;
+    }
+  }
+  std::fclose(out);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 

@@ -41,13 +41,18 @@ std::vector<double> profile_x(const Fields& f);
 /// A number written with full precision, for --set overrides.
 std::string num(double value);
 
-/// Runs `<prefix>oobleck <arguments>` (prefix e.g. "timeout 2 ") and returns
-/// its exit status and combined output.
+/// Runs `oobleck <arguments>` after the shell commands `prefix` (e.g.
+/// "ulimit -f 64; ") and returns its exit status and combined output.
 struct CommandResult {
   int status;
   std::string output;
 };
 CommandResult run_oobleck(const std::string& arguments, const std::string& prefix = "");
+/// As run_oobleck, and sends `signal` to the run once its output contains
+/// `marker` (an event in the run, not a fixed delay, so that a slow build
+/// is signalled at the same point as a fast one).
+CommandResult run_oobleck_signalled(const std::string& arguments, const std::string& marker, int signal,
+                                    const std::string& prefix = "");
 
 /// Writes text to a fresh file under the test's scratch directory.
 std::filesystem::path write_file(const std::string& name, const std::string& text);

@@ -49,32 +49,36 @@ TEST_CASE("nearest images across a Lees-Edwards plane carry the plane velocity",
 TEST_CASE("the neighbour list finds exactly the brute-force pairs", "[bodies]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (const auto boundaries :
-       {std::array<Boundary, 3>{Boundary::periodic, Boundary::periodic, Boundary::periodic}, kSheared,
-        std::array<Boundary, 3>{Boundary::periodic, Boundary::walls, Boundary::periodic}}) {
-    const Domain d({40, 36, 30}, boundaries, boundaries[1] == Boundary::lees_edwards ? 0.003 : 0.0, 7.3);
-    bodies::Bodies b;
-    for (int i = 0; i < 300; ++i) {
-      bodies::BodyState s;
-      s.position = {u(rng) * 40, 1.5 + u(rng) * 33, u(rng) * 30};
-      b.add(bodies::Shape::sphere(0.8 + 0.7 * u(rng)), 1.0, s);
+  // Boxes of many cells, and thin ones of one or two cells along an axis
+  // (where the cell scan meets a cell more than once).
+  for (const std::array<int, 3> box : {std::array<int, 3>{40, 36, 30}, {40, 6, 30}, {7, 36, 30}, {40, 36, 10}})
+    for (const auto boundaries :
+         {std::array<Boundary, 3>{Boundary::periodic, Boundary::periodic, Boundary::periodic}, kSheared,
+          std::array<Boundary, 3>{Boundary::periodic, Boundary::walls, Boundary::periodic}}) {
+      const Domain d(box, boundaries, boundaries[1] == Boundary::lees_edwards ? 0.003 : 0.0, 7.3);
+      bodies::Bodies b;
+      for (int i = 0; i < 300; ++i) {
+        bodies::BodyState s;
+        s.position = {u(rng) * box[0], 1.5 + u(rng) * (box[1] - 3), u(rng) * box[2]};
+        b.add(bodies::Shape::sphere(0.8 + 0.7 * u(rng)), 1.0, s);
+      }
+      for (const double t : {0.0, 1234.5}) {
+        bodies::NeighbourList list(0.4, 0.6);
+        list.build(b, d, t);
+        std::set<std::pair<int, int>> found(list.pairs().begin(), list.pairs().end());
+        std::set<std::pair<int, int>> expected;
+        for (int i = 0; i < 300; ++i)
+          for (int j = i + 1; j < 300; ++j) {
+            const double gap =
+                d.separation(b.sphere_position[i], b.sphere_position[j], t).norm() - b.radius[i] - b.radius[j];
+            if (gap < 1.0) expected.emplace(i, j);
+          }
+        INFO("box " << box[0] << " x " << box[1] << " x " << box[2] << ", boundary y " << boundary_name(boundaries[1])
+                    << ", t = " << t);
+        CHECK(found == expected);
+        CHECK(list.pairs().size() == found.size());  // no duplicates
+      }
     }
-    for (const double t : {0.0, 1234.5}) {
-      bodies::NeighbourList list(0.4, 0.6);
-      list.build(b, d, t);
-      std::set<std::pair<int, int>> found(list.pairs().begin(), list.pairs().end());
-      std::set<std::pair<int, int>> expected;
-      for (int i = 0; i < 300; ++i)
-        for (int j = i + 1; j < 300; ++j) {
-          const double gap =
-              d.separation(b.sphere_position[i], b.sphere_position[j], t).norm() - b.radius[i] - b.radius[j];
-          if (gap < 1.0) expected.emplace(i, j);
-        }
-      INFO("boundary y " << boundary_name(boundaries[1]) << ", t = " << t);
-      CHECK(found == expected);
-      CHECK(list.pairs().size() == found.size());  // no duplicates
-    }
-  }
 }
 
 TEST_CASE("the neighbour list asks for a rebuild after half a skin of motion or of shear drift", "[bodies]") {

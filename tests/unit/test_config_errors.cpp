@@ -102,7 +102,7 @@ TEST_CASE("bad input exits 2 with a message naming the key, value and what is al
       {"a lattice flow far past the speed of sound",
        "domain:\n  cells: [8, 8, 8]\n  boundary: {y: lees_edwards}\n  shear_rate: 0.5\nrun: {steps: 2}\n"
        "modules: {fluid_lbm: {}}\n",
-       {"Mach_shear", "units.mach_limit", "Lower the shear rate"}},
+       {"Mach_shear", "units.mach_limit", "Lower domain.shear_rate"}},
       {"two couplings acting on the same bodies",
        "domain: {cells: [16, 16, 16]}\nrun: {steps: 2}\nmodules:\n  fluid_lbm: {}\n  shape_clumps:\n"
        "    placement: list\n    radius: 2\n    bodies: [{position: [8, 8, 8]}]\n  coupling_nt: {}\n"
@@ -124,6 +124,13 @@ TEST_CASE("bad input exits 2 with a message naming the key, value and what is al
        {"domain.cells", "536870909 cells along y", "65536"}},
       {"a lattice larger than the machine's memory", "domain: {cells: [2048, 2048, 2048]}\nrun: {steps: 2}\nmodules: {fluid_lbm: {}}\n",
        {"GiB", "more than this machine's", "domain.cells"}},
+      {"snapshots past the machine's memory",
+       "domain: {cells: [16, 16, 16]}\nrun: {steps: 2000000000}\noutput: {snapshot_every: 1, snapshot_fluid_stride: 1}\n"
+       "modules: {fluid_lbm: {}}\n",
+       {"snapshots", "GiB", "output.snapshot_every"}},
+      {"a time series past the machine's memory",
+       "domain: {cells: [4, 4, 4]}\nrun: {steps: 9000000000}\nmodules: {fluid_lbm: {}, observers: {every: 1}}\n",
+       {"time series", "GiB", "modules.observers.every"}},
       {"a top-level block twice",
        "domain: {cells: [4, 4, 4]}\nrun: {steps: 2}\ndomain: {cells: [8, 8, 8]}\nmodules: {fluid_lbm: {}}\n",
        {"bad.yaml:3", "'domain' is given twice"}},

@@ -2,7 +2,10 @@
 // /timeseries and /fields in the documented layout, an XDMF sidecar,
 // summary.json, all written under temporary names and renamed.
 #include <hdf5.h>
+#include <sys/resource.h>
 #include <catch2/catch.hpp>
+
+#include <csignal>
 
 #include <fstream>
 #include <sstream>
@@ -154,8 +157,58 @@ TEST_CASE("an output that cannot be written leaves no partial file", "[io]") {
   const auto dir = test::scratch_dir() / "output_blocked";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "poiseuille.h5" / "occupied");  // a directory where the file must go
-  CHECK_THROWS_AS(write_run_output(run, dir), std::filesystem::filesystem_error);
+  CHECK_THROWS_WITH(write_run_output(run, dir), Catch::Contains((dir / "poiseuille.h5").string()));
   for (const auto& e : std::filesystem::directory_iterator(dir)) CHECK(e.path().filename() == "poiseuille.h5");
+}
+
+namespace {
+
+/// While it lives, no file this process writes may grow past `bytes`: the
+/// writes fail (EFBIG) as on a full disk.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) : previous_handler_(std::signal(SIGXFSZ, SIG_IGN)) {
+    getrlimit(RLIMIT_FSIZE, &previous_);
+    const rlimit limit{bytes, previous_.rlim_max};
+    setrlimit(RLIMIT_FSIZE, &limit);
+  }
+  ~FileSizeLimit() {
+    setrlimit(RLIMIT_FSIZE, &previous_);
+    std::signal(SIGXFSZ, previous_handler_);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  rlimit previous_{};
+  void (*previous_handler_)(int);
+};
+
+}  // namespace
+
+TEST_CASE("a full disk fails the output naming the file, and the previous output stays whole", "[io]") {
+  const auto dir = test::scratch_dir() / "output_full_disk";
+  std::filesystem::remove_all(dir);
+  Run first = test::make_run("validation/poiseuille.yaml", {"run.steps=2"});
+  first.execute();
+  write_run_output(first, dir);
+  const std::string summary = slurp(dir / "summary.json"), hdf5 = slurp(dir / "poiseuille.h5");
+  REQUIRE(hdf5.size() > 8192);
+
+  Run second = test::make_run("validation/poiseuille.yaml", {"run.steps=4"});
+  second.execute();
+  // The disk fills at the file's creation, in its first datasets, and just before its end.
+  const rlim_t room = GENERATE_COPY(rlim_t{0}, rlim_t{4096}, rlim_t{hdf5.size() / 2}, rlim_t{hdf5.size() - 1});
+  INFO("room for " << room << " bytes");
+  {
+    const FileSizeLimit full(room);
+    CHECK_THROWS_WITH(write_run_output(second, dir),
+                      Catch::Contains((dir / "poiseuille.h5").string()) && Catch::Contains("previous file is kept"));
+  }
+  CHECK(slurp(dir / "summary.json") == summary);
+  CHECK(slurp(dir / "poiseuille.h5") == hdf5);
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    CHECK(e.path().string().find(".tmp") == std::string::npos);
 }
 
 namespace {
@@ -175,7 +228,7 @@ void check_fails_saying(const std::string& name, const std::string& yaml, const 
 
 }  // namespace
 
-TEST_CASE("oobleck run writes its results; an unstable run exits 1 saying where", "[io][cli]") {
+TEST_CASE("oobleck run writes its results, and an unstable run exits 1 saying where", "[io][cli]") {
   const auto dir = test::scratch_dir() / "cli_run";
   std::filesystem::remove_all(dir);
   const auto r = test::run_oobleck("run " + test::scenario("validation/poiseuille.yaml").string() +
@@ -188,7 +241,7 @@ TEST_CASE("oobleck run writes its results; an unstable run exits 1 saying where"
 
   check_fails_saying("unstable",
                      "units: {tau: 0.5001}\ndomain: {cells: [8, 8, 1]}\nrun: {steps: 5000}\n"
-                     "modules:\n  fluid_lbm:\n    initial: {flow: taylor_green, amplitude: 0.9}\n"
+                     "modules:\n  fluid_lbm:\n    initial: {flow: taylor_green, amplitude: 0.25}\n"
                      "  observers: {every: 10}\n",
                      {"failed at step", "no longer finite"});
 }

@@ -42,7 +42,12 @@ struct Relaxation {
   static Relaxation trt(double tau, double magic) { return {1.0 / tau, 1.0 / (magic / (tau - 0.5) + 0.5)}; }
 };
 
-/// No solid term (Solid = 0), or operator SC1, SC2, SC3 (Solid = 1, 2, 3).
+/// The solid collision operators of Owen, Leonardi & Feng (Int. J. Numer.
+/// Meth. Eng. 87, 66, 2011), eqs. 28, 29 and 33; `none` is a cell without a
+/// solid term (the kernels' plain fluid path), never a coverage's operator.
+enum class SolidOperator { none, sc1, sc2, sc3 };
+
+/// A covered cell's solid weight and velocity, and what it hands the solid.
 template <class T>
 struct SolidCell {
   T weight{};                 // B
@@ -54,23 +59,23 @@ struct SolidCell {
 /// symmetric (plus) and antisymmetric (minus) parts (Owen et al. 2011, eqs. 28, 29, 33).
 struct SolidTerm {
   double a, b, c;
-  template <int Solid>
+  template <SolidOperator Solid>
   static SolidTerm plus(const Relaxation& r) {
-    if constexpr (Solid == 1) return {0.0, -1.0, 1.0};
-    if constexpr (Solid == 2) return {-r.omega_plus, r.omega_plus - 1.0, 1.0};
+    if constexpr (Solid == SolidOperator::sc1) return {0.0, -1.0, 1.0};
+    if constexpr (Solid == SolidOperator::sc2) return {-r.omega_plus, r.omega_plus - 1.0, 1.0};
     return {0.0, 0.0, 0.0};
   }
-  template <int Solid>
+  template <SolidOperator Solid>
   static SolidTerm minus(const Relaxation& r) {
-    if constexpr (Solid == 1) return {-2.0, 1.0, 1.0};
-    if constexpr (Solid == 2) return {-r.omega_minus, r.omega_minus - 1.0, 1.0};
+    if constexpr (Solid == SolidOperator::sc1) return {-2.0, 1.0, 1.0};
+    if constexpr (Solid == SolidOperator::sc2) return {-r.omega_minus, r.omega_minus - 1.0, 1.0};
     return {-2.0, 0.0, 2.0};
   }
 };
 
 /// Relaxes the populations f[0..Q) in place. `Forced` adds the Guo source
 /// for the uniform force density (fx, fy, fz); `Solid` the solid term.
-template <class S, bool Forced, int Solid = 0, class T>
+template <class S, bool Forced, SolidOperator Solid = SolidOperator::none, class T>
 inline __attribute__((always_inline)) void collide_trt(T* f, const Relaxation& r, double fx, double fy, double fz,
                                                        SolidCell<T>* solid = nullptr) {
   T rho = f[0], jx{}, jy{}, jz{};
@@ -90,7 +95,7 @@ inline __attribute__((always_inline)) void collide_trt(T* f, const Relaxation& r
   T uF{};
   if constexpr (Forced) uF = ux * fx + uy * fy + uz * fz;
 
-  if constexpr (Solid == 0) {
+  if constexpr (Solid == SolidOperator::none) {
     const T eq = S::w[0] * rho * (1.0 - usq);
     T d = op * (f[0] - eq);
     if constexpr (Forced) d += (source_plus * S::w[0] * 3.0) * uF;

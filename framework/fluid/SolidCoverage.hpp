@@ -32,13 +32,10 @@
 #include <span>
 #include <vector>
 
+#include "framework/fluid/Collision.hpp"
 #include "framework/fluid/Simd.hpp"
 
 namespace oobleck::fluid {
-
-/// The solid collision operators of Owen, Leonardi & Feng (Int. J. Numer.
-/// Meth. Eng. 87, 66, 2011), eqs. 28, 29 and 33.
-enum class SolidOperator { sc1, sc2, sc3 };
 
 /// Rigid motion of one solid, lattice units: u(x) = velocity + spin x (x - centre).
 struct RigidMotion {

@@ -23,11 +23,11 @@ namespace oobleck::fluid {
 /// Solid s of the shared cell `owner` at interior cell (x, y, z) receives
 /// F_s = B_s (G - K u_s), G = F / sum B_s + K u_mean, K = k rho (k = 2 for
 /// SC3, else 1), with the cell's F, u_mean and rho; the F_s add up to F.
-template <int Solid>
+template <SolidOperator Solid>
 inline void share_out(const SolidCoverage& coverage, LoadPool& loads, std::int32_t owner, int x, int y, int z,
                       const double F[3], const double u_mean[3], double rho) {
   const SharedCell& record = coverage.shared(owner);
-  const double total = record.total(), K = (Solid == 3 ? 2.0 : 1.0) * rho;
+  const double total = record.total(), K = (Solid == SolidOperator::sc3 ? 2.0 : 1.0) * rho;
   double G[3];
   for (int a = 0; a < 3; ++a) G[a] = F[a] / total + K * u_mean[a];
   for (int k = 0; k < record.count; ++k) {
@@ -40,7 +40,7 @@ inline void share_out(const SolidCoverage& coverage, LoadPool& loads, std::int32
 
 /// The momentum F that covered interior cell (x, y, z), array index i,
 /// handed over, deposited on its one solid or shared out among several.
-template <int Solid>
+template <SolidOperator Solid>
 inline void deposit_cell(const SolidCoverage& coverage, LoadPool& loads, std::ptrdiff_t i, int x, int y, int z,
                          const double F[3], const double u_mean[3], double rho) {
   const std::int32_t owner = coverage.owner()[i];
@@ -50,11 +50,11 @@ inline void deposit_cell(const SolidCoverage& coverage, LoadPool& loads, std::pt
   loads[owner].add(arm, F);
 }
 
-template <class T, int Solid>
+template <class T, SolidOperator Solid>
 class SolidExchange;
 
 /// One cell.
-template <int Solid>
+template <SolidOperator Solid>
 class SolidExchange<double, Solid> {
  public:
   /// False when the cell is pure fluid.
@@ -74,7 +74,7 @@ class SolidExchange<double, Solid> {
 };
 
 /// A pack of kPackWidth cells along x.
-template <int Solid>
+template <SolidOperator Solid>
 class SolidExchange<Pack, Solid> {
   static constexpr int W = kPackWidth;
   using Mask = decltype(Pack{} < Pack{});
@@ -125,7 +125,7 @@ class SolidExchange<Pack, Solid> {
       F[0][l] = F[1][l] = F[2][l] = 0.0;
     }
     // F_k = B_k (G - K u_k), G = F / sum B + K u_mean, for all but the first solid, which takes the rest.
-    const Pack K = (Solid == 3 ? 2.0 : 1.0) * cell.rho;
+    const Pack K = (Solid == SolidOperator::sc3 ? 2.0 : 1.0) * cell.rho;
     const Pack G[3] = {F[0] * inverse_ + K * cell.ux, F[1] * inverse_ + K * cell.uy, F[2] * inverse_ + K * cell.uz};
     for (int k = 1; k < pack_->count; ++k) {
       Pack Fk[3];

@@ -37,7 +37,7 @@ constexpr int kChunkPacks = 1;
 /// Intel Xeon that GCC 12 takes for rocketlake it called the lane sums
 /// out of line, spilling every pack around each call (-4 % on the coupled
 /// sweep, `tools/bench_ab`).
-template <class S, bool Forced, bool Streaming, int Solid>
+template <class S, bool Forced, bool Streaming, SolidOperator Solid>
 __attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
   constexpr int Q = S::Q;
   constexpr int W = kPackWidth;
@@ -57,7 +57,7 @@ __attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap
   // One cell of a row's tail; the solid term where it is covered, its
   // momentum deposited on the solids (SolidExchange.hpp) in `loads`.
   auto collide_cell = [&](double* f, std::ptrdiff_t i, int x, int y, int z, LoadPool* loads) {
-    if constexpr (Solid != 0) {
+    if constexpr (Solid != SolidOperator::none) {
       SolidCell<double> cell;
       SolidExchange<double, Solid> exchange;
       if (exchange.gather(*coverage, i, x, y, z, cell)) {
@@ -87,7 +87,7 @@ __attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap
   {
     // Each thread sums the solids' loads in its own pool.
     LoadPool* loads = nullptr;
-    if constexpr (Solid != 0) {
+    if constexpr (Solid != SolidOperator::none) {
       loads = &coverage->loads(thread_id());
       loads->begin();
       if (thread_id() == 0) coverage->set_load_threads(team_size());
@@ -105,7 +105,7 @@ __attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap
         int x = 0;
         while (x + W <= nx) {
           const int start = x, packs = std::min(kChunkPacks, (nx - x) / W);
-          if constexpr (Solid != 0)
+          if constexpr (Solid != SolidOperator::none)
             for (int p = 0; p < packs; ++p)
               covered[p] = exchange[p].gather(*coverage, row + start + p * W, start + p * W, y, z, cells[p]);
           for (int p = 0; p < packs; ++p, x += W) {
@@ -113,10 +113,10 @@ __attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap
             Pack f[Q];
             static_for<0, Q>([&](auto q) { __builtin_prefetch(from[q] + i + kPrefetchCells, 0, kPrefetchLocality); });
             // PackSolids take 112 bytes per pack, so they are fetched further ahead.
-            if constexpr (Solid != 0)
+            if constexpr (Solid != SolidOperator::none)
               __builtin_prefetch(coverage->packs() + (i + kPrefetchCells * 4) / W, 0, kPrefetchLocality);
             static_for<0, Q>([&](auto q) { f[q] = load<Pack>(from[q] + i); });
-            if (Solid != 0 && covered[p])
+            if (Solid != SolidOperator::none && covered[p])
               collide_trt<S, Forced, Solid>(f, r, fx, fy, fz, &cells[p]);
             else
               collide_trt<S, Forced>(f, r, fx, fy, fz);
@@ -127,7 +127,7 @@ __attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap
             if (wrap_x && x == 0) wrap_first(row, [&](int q) { return f[q][0]; });
             if (wrap_x && x + W == nx) wrap_last(row, [&](int q) { return f[q][W - 1]; });
           }
-          if constexpr (Solid != 0)
+          if constexpr (Solid != SolidOperator::none)
             for (int p = 0; p < packs; ++p)
               if (covered[p])
                 exchange[p].deposit(*coverage, row + start + p * W, start + p * W, y, z, cells[p], *loads);
@@ -146,7 +146,7 @@ __attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap
   }
 }
 
-template <class S, int Solid>
+template <class S, SolidOperator Solid>
 void sweep_solid(Lattice& lat, const Relaxation& r, bool wrap_x) {
   const bool forced = !lat.model().body_force.isZero();
   const bool streaming = lat.store_choice().streaming();
@@ -158,14 +158,15 @@ void sweep_solid(Lattice& lat, const Relaxation& r, bool wrap_x) {
 
 template <class S>
 void sweep_stencil(Lattice& lat, const Relaxation& r, bool wrap_x) {
-  if (!lat.solid()) return sweep_solid<S, 0>(lat, r, wrap_x);
-  switch (lat.solid()->op()) {
+  switch (lat.solid() ? lat.solid()->op() : SolidOperator::none) {
+    case SolidOperator::none:
+      return sweep_solid<S, SolidOperator::none>(lat, r, wrap_x);
     case SolidOperator::sc1:
-      return sweep_solid<S, 1>(lat, r, wrap_x);
+      return sweep_solid<S, SolidOperator::sc1>(lat, r, wrap_x);
     case SolidOperator::sc2:
-      return sweep_solid<S, 2>(lat, r, wrap_x);
+      return sweep_solid<S, SolidOperator::sc2>(lat, r, wrap_x);
     case SolidOperator::sc3:
-      return sweep_solid<S, 3>(lat, r, wrap_x);
+      return sweep_solid<S, SolidOperator::sc3>(lat, r, wrap_x);
   }
 }
 

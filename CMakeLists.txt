@@ -8,6 +8,8 @@ option(OOBLECK_OPENMP "Parallelise hot loops with OpenMP" ON)
 option(OOBLECK_MPI "Distributed runs with MPI (not yet available)" OFF)
 option(OOBLECK_NATIVE "Optimise for this machine's CPU (-march=native); turn off for portable binaries" ON)
 option(OOBLECK_TESTS "Build the Catch2 test suite" ON)
+set(OOBLECK_SANITIZE "" CACHE STRING
+    "Build with these sanitizers (-fsanitize=...): address,undefined or thread; empty for none")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -35,6 +37,12 @@ add_library(oobleck_options INTERFACE)
 target_compile_options(oobleck_options INTERFACE -Wall -Wextra -Wpedantic)
 if(OOBLECK_NATIVE)
   target_compile_options(oobleck_options INTERFACE -march=native)
+endif()
+if(OOBLECK_SANITIZE)
+  # Every report is an error: a sanitized test fails at its first finding.
+  # -O1 and line tables only (-g1) keep the instrumented build within minutes.
+  add_compile_options(-fsanitize=${OOBLECK_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(-fsanitize=${OOBLECK_SANITIZE})
 endif()
 if(OOBLECK_OPENMP)
   target_link_libraries(oobleck_options INTERFACE OpenMP::OpenMP_CXX)

@@ -137,7 +137,7 @@ void StateArchive::bytes(std::string_view name, void* data, std::size_t size) {
                      " bytes where this scenario needs " + std::to_string(size) +
                      " (a different box, body count or module set).");
   if (cursor_ + size > data_.size()) throw InputError("checkpoint '" + source_ + "' is truncated at '" + full + "'.");
-  std::memcpy(data, data_.data() + cursor_, size);
+  if (size > 0) std::memcpy(data, data_.data() + cursor_, size);  // an empty record may have no storage
   cursor_ += size;
 }
 

@@ -22,7 +22,8 @@ void prepare_output_directory(const std::filesystem::path& directory);
 /// Takes the output directory for this process: an exclusive lock on its
 /// file `.oobleck.lock`, held until the process ends (however it ends, so a
 /// killed run leaves no stale lock). A second run into the same directory is
-/// refused (InputError) naming the directory and the lock file.
+/// refused (InputError) naming the directory and the lock file. The
+/// temporaries a killed run left there are removed.
 void lock_output_directory(const std::filesystem::path& directory);
 
 /// Writes the run's output into `directory` (created if missing).

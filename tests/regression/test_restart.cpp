@@ -249,7 +249,8 @@ TEST_CASE("a full disk stops a run with exit 1 naming the checkpoint, and the pr
     CHECK(entry.path().string().find(".tmp") == std::string::npos);
 }
 
-TEST_CASE("a second run into the same output folder is refused while the first holds it", "[restart][cli]") {
+TEST_CASE("a second run into a held output folder is refused, and a later run clears a killed one's temporaries",
+          "[restart][cli]") {
   // The lock is an flock on <out>/.oobleck.lock, released when its process
   // ends however it ends; here the test holds it as a running oobleck would.
   const auto out = test::scratch_dir() / "locked";
@@ -266,10 +267,13 @@ TEST_CASE("a second run into the same output folder is refused while the first h
   CHECK(refused.status == 2);
   CHECK_THAT(refused.output, Catch::Contains("in use by another oobleck run") && Catch::Contains(lock.string()));
   CHECK_FALSE(std::filesystem::exists(out / "quickstart.h5"));
-  ::close(fd);  // the first run ends
+  ::close(fd);  // the first run ends, killed: it leaves a temporary
+  const auto stale = out / "quickstart.checkpoint.tmp99999999";
+  std::ofstream(stale) << "half a checkpoint";
   const auto second = test::run_oobleck(run);
   INFO(second.output);
   CHECK(second.status == 0);
+  CHECK_FALSE(std::filesystem::exists(stale));
 }
 
 TEST_CASE("SIGHUP stops a run with its checkpoint like SIGTERM", "[restart][cli]") {

@@ -33,10 +33,15 @@ if(OOBLECK_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
 endif()
 
+include(GNUInstallDirs)
+# The installed executable and libraries find the libraries beside them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# Flags of oobleck's own build; an installed oobleck passes on only OpenMP.
 add_library(oobleck_options INTERFACE)
-target_compile_options(oobleck_options INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(oobleck_options INTERFACE $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic>)
 if(OOBLECK_NATIVE)
-  target_compile_options(oobleck_options INTERFACE -march=native)
+  target_compile_options(oobleck_options INTERFACE $<BUILD_INTERFACE:-march=native>)
 endif()
 if(OOBLECK_SANITIZE)
   # Every report is an error: a sanitized test fails at its first finding.
@@ -55,6 +60,8 @@ add_subdirectory(modules)
 add_subdirectory(plugins)
 add_subdirectory(bench)
 add_subdirectory(framework/app)
+
+include(cmake/Install.cmake)
 
 if(OOBLECK_TESTS)
   enable_testing()

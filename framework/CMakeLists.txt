@@ -12,7 +12,9 @@
 function(oobleck_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;LAYERS;PRIVATE" ${ARGN})
   add_library(oobleck_${name} SHARED ${L_SOURCES})
-  target_include_directories(oobleck_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(oobleck_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/oobleck>)
+  set_target_properties(oobleck_${name} PROPERTIES EXPORT_NAME ${name})
   target_link_libraries(oobleck_${name} PUBLIC oobleck_options ${L_LAYERS} PRIVATE ${L_PRIVATE})
   target_link_options(oobleck_${name} PRIVATE -Wl,--no-undefined)
   add_dependencies(oobleck_${name} oobleck_layering)
@@ -49,6 +51,9 @@ oobleck_layer(sim
   SOURCES sim/PairPipeline.cpp sim/Run.cpp sim/RunOutput.cpp sim/Scheduler.cpp sim/Simulation.cpp
   LAYERS oobleck_io oobleck_contacts oobleck_fluid)
 
-# What modules, plugins, the bench and the tests link.
+# What modules, plugins, the bench and the tests link; an installed oobleck
+# exports it as oobleck::framework (cmake/Install.cmake).
 add_library(oobleck_framework INTERFACE)
 target_link_libraries(oobleck_framework INTERFACE oobleck_sim)
+set_target_properties(oobleck_framework PROPERTIES EXPORT_NAME framework)
+add_library(oobleck::framework ALIAS oobleck_framework)

@@ -77,3 +77,5 @@ add_test(NAME "tools: speed_accuracy charts error against wall time"
 set_tests_properties("tools: speed_accuracy charts error against wall time" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
 add_test(NAME "tools: bench_ab alternates builds and reports each phase's median and range"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_ab.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME "install: the installed tree runs, builds a plugin out of tree with find_package(oobleck), and packs as a DEB"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_install.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})

@@ -54,7 +54,7 @@ class PairPipeline final : public Module {
   void configure(const ConfigNode& own, Simulation& sim) override;
   std::span<const Phase> phases() const override;
   void run(Phase phase, Simulation& sim) override;
-  Access access() const override { return {{"bodies.pose"}, {"bodies.contact_load"}}; }
+  Access access() const override { return {{"bodies.pose"}, {"bodies.contact_load", "contacts.statistics"}}; }
   std::string describe(Phase phase) const override;
   void archive(StateArchive& archive) override;
 

@@ -59,8 +59,8 @@ class Observers final : public Module {
   void run(Phase phase, Simulation& sim) override;
   Access access() const override {
     return {{"lattice.populations", "bodies.pose", "bodies.fluid_load", "bodies.contact_load", "contacts.normal_law",
-             "contacts.lubrication_law"},
-            {"timeseries"}};
+             "contacts.lubrication_law", "contacts.statistics"},
+            {"timeseries", "contacts.statistics"}};  // it restarts the per-row counters of the pair pipeline
   }
   Requirements requirements() const override { return fluid_ ? Requirements{{"lattice.populations"}} : Requirements{}; }
   std::string describe(Phase phase) const override;

@@ -90,6 +90,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       cl.seconds = to_positive(a, value());
     else if (a == "--rounds")
       cl.rounds = to_int(a, value());
+    else if (a == "--help" || a == "-h")
+      cl.command = "help";  // `oobleck run --help`: the usage, whatever came before
     else if (a.rfind("--", 0) == 0)
       throw InputError("unknown option '" + a + "'.\n" + kUsage);
     else

@@ -184,6 +184,9 @@ TEST_CASE("a missing scenario file and an unknown command exit 2", "[config][cli
   r = test::run_oobleck("run x.yaml --speed 11");
   CHECK(r.status == 2);
   CHECK_THAT(r.output, Catch::Contains("unknown option '--speed'"));
+  r = test::run_oobleck("run x.yaml --help");  // help wins over what cannot run
+  CHECK(r.status == 0);
+  CHECK_THAT(r.output, Catch::StartsWith("usage:"));
 }
 
 TEST_CASE("an output directory that cannot be written is refused before the run", "[config][cli]") {

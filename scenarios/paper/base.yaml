@@ -18,7 +18,10 @@
 # 1e-4 per step, Re_p = 0.01): a slower physical rate is Stokes-rescaled, run
 # at 600 /s with F_CL, c0 and the friction stiffness raised alike, so that
 # eta gamma_dot a^2 / F_CL is the physical one (DESIGN.md sec. 2); its
-# outputs are converted back and its report gives the scale. Sweeping
+# outputs are converted back and its report gives the scale. At 2 or 4
+# times the strain per step eta_r, Z and f agree, but mu falls by 6 % (2.5
+# combined errors over two packings; bench/README.md, "How far the Stokes
+# rescaling may go"): keep 1e-4 per step. Sweeping
 # modules.critical_load.force at a fixed rate reaches the same sigma_tilde.
 # Averages leave out the first unit of strain (modules.observers.discard_strain).
 # The coupling maps a body's solid fractions anew only once it has moved

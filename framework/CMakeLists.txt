@@ -16,7 +16,11 @@ function(oobleck_layer name)
                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/oobleck>)
   set_target_properties(oobleck_${name} PROPERTIES EXPORT_NAME ${name})
   target_link_libraries(oobleck_${name} PUBLIC oobleck_options ${L_LAYERS} PRIVATE ${L_PRIVATE})
-  target_link_options(oobleck_${name} PRIVATE -Wl,--no-undefined)
+  # (Clang links a sanitizer's runtime into executables only: there its
+  # shared libraries leave the runtime's symbols to the executable.)
+  if(NOT (OOBLECK_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+    target_link_options(oobleck_${name} PRIVATE -Wl,--no-undefined)
+  endif()
   add_dependencies(oobleck_${name} oobleck_layering)
 endfunction()
 

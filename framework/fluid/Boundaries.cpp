@@ -126,7 +126,7 @@ void fill_sheared_rows(Lattice& lat, int ghost, int image, int inward, int z0, i
 }  // namespace
 
 void HaloFill::lees_edwards(Lattice& lat, double time, const std::array<bool, 3>& filled) const {
-  const auto [nx, ny, nz] = lat.cells();
+  const int nx = lat.cells()[0], ny = lat.cells()[1], nz = lat.cells()[2];
   const int h = lat.halo();
   const int z0 = filled[2] ? -h : 0, z1 = nz + (filled[2] ? h : 0);
   const double offset = domain_.lees_edwards_offset(time);

@@ -24,7 +24,7 @@ void for_each_cell(const Lattice& lat, Visit&& visit) {
   const double omega = 1.0 / lat.model().tau;
   const SolidCoverage* solid = lat.solid();
   const float* weight = solid != nullptr && solid->op() != SolidOperator::sc2 ? solid->weight() : nullptr;
-  const auto [nx, ny, nz] = lat.cells();
+  const int nx = lat.cells()[0], ny = lat.cells()[1], nz = lat.cells()[2];
 #pragma omp for collapse(2) schedule(static)
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y)
@@ -102,7 +102,7 @@ FluidTotals fluid_totals(const Lattice& lat) {
 }
 
 void fluid_fields(const Lattice& lat, FluidFieldArrays& out) {
-  const auto [nx, ny, nz] = lat.cells();
+  const int nx = lat.cells()[0], ny = lat.cells()[1], nz = lat.cells()[2];
   const std::size_t cells = lat.interior_cells();
   out.density.resize(cells);
   out.velocity.resize(3 * cells);
@@ -154,7 +154,7 @@ void initialize_equilibrium(Lattice& lat, const InitialFlow& flow) {
   const auto& st = lat.stencil();
   double* f = lat.current();
   const std::size_t stride = lat.stride();
-  const auto [nx, ny, nz] = lat.cells();
+  const int nx = lat.cells()[0], ny = lat.cells()[1], nz = lat.cells()[2];
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x)

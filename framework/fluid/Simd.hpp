@@ -103,25 +103,29 @@ inline __attribute__((always_inline)) void static_for(F&& f) {
 /// transposing tree: level h adds, within blocks of 2h lanes, the halves of
 /// two packs into one, so kPackWidth packs take kPackWidth - 1 additions of
 /// whole packs where one at a time they would take that many each.
+/// One level of that tree: lane l of the result, in blocks of 2h lanes, is
+/// the sum of lanes l and l + h of `a` (first half of a block) or of lanes
+/// l - h and l of `b` (second half).
+template <int h, std::size_t... L>
+inline __attribute__((always_inline)) Pack half_sums(const Pack& a, const Pack& b, std::index_sequence<L...>) {
+  constexpr int W = kPackWidth;
+  return __builtin_shufflevector(a, b, (static_cast<int>(L) % (2 * h) < h ? static_cast<int>(L)
+                                                                          : W + static_cast<int>(L) - h)...) +
+         __builtin_shufflevector(a, b, (static_cast<int>(L) % (2 * h) < h ? static_cast<int>(L) + h
+                                                                          : W + static_cast<int>(L))...);
+}
+
 template <std::size_t N>
 inline __attribute__((always_inline)) std::array<double, N> lane_sums(const Pack (&v)[N]) {
   constexpr int W = kPackWidth;
-  using Index = std::int64_t __attribute__((vector_size(sizeof(Pack))));
   std::array<double, N> sums;
   for (std::size_t first = 0; first < N; first += W) {
     Pack tree[W];
     for (int k = 0; k < W; ++k) tree[k] = first + k < N ? v[first + k] : Pack{};
     static_for<0, std::bit_width(unsigned{W}) - 1>([&](auto level) {
       constexpr int h = 1 << decltype(level)::value;
-      Index low, high;  // lane l of the sum: lanes l, l + h of the first pack, or l - h, l of the second
-      for (int l = 0; l < W; ++l) {
-        const bool first_half = l % (2 * h) < h;
-        low[l] = first_half ? l : W + l - h;
-        high[l] = first_half ? l + h : W + l;
-      }
       for (int m = 0; m < W / (2 * h); ++m)
-        tree[m] = __builtin_shuffle(tree[2 * m], tree[2 * m + 1], low) +
-                  __builtin_shuffle(tree[2 * m], tree[2 * m + 1], high);
+        tree[m] = half_sums<h>(tree[2 * m], tree[2 * m + 1], std::make_index_sequence<W>{});
     });
     for (int k = 0; k < W && first + k < N; ++k) sums[first + k] = tree[0][k];
   }

@@ -50,7 +50,7 @@ __attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap
     from[q] = src + static_cast<std::size_t>(q) * stride - lat.offset(q);
     to[q] = dst + static_cast<std::size_t>(q) * stride;
   }
-  const auto [nx, ny, nz] = lat.cells();
+  const int nx = lat.cells()[0], ny = lat.cells()[1], nz = lat.cells()[2];
   const double fx = lat.model().body_force.x(), fy = lat.model().body_force.y(), fz = lat.model().body_force.z();
   SolidCoverage* coverage = lat.solid();
 

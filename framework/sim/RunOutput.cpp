@@ -62,7 +62,7 @@ void write_fields(Hdf5File& h5, const Simulation& sim) {
   const Units& u = sim.units();
   fluid::FluidFieldArrays cell;
   fluid::fluid_fields(lat, cell);
-  const auto [nx, ny, nz] = lat.cells();
+  const int nx = lat.cells()[0], ny = lat.cells()[1], nz = lat.cells()[2];
   const std::size_t n = lat.interior_cells();
   std::vector<double> rho(n), vel(3 * n), stress(6 * n);
   std::vector<float> xyz(3 * n);
@@ -190,7 +190,7 @@ std::vector<XdmfFrame> write_snapshots(Hdf5File& h5, const Simulation& sim) {
 std::vector<XdmfFrame> write_fluid_samples(Hdf5File& h5, const Simulation& sim) {
   const fluid::VelocitySamples& samples = sim.fluid_samples();
   const Units& u = sim.units();
-  const auto [px, py, pz] = samples.points();
+  const int px = samples.points()[0], py = samples.points()[1], pz = samples.points()[2];
   const std::size_t points = static_cast<std::size_t>(px) * static_cast<std::size_t>(py) * static_cast<std::size_t>(pz);
   const std::vector<std::size_t> dims{static_cast<std::size_t>(px), static_cast<std::size_t>(py),
                                       static_cast<std::size_t>(pz), 3};

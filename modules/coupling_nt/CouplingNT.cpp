@@ -82,7 +82,7 @@ void CouplingNT::configure(const ConfigNode& own, Simulation& sim) {
   map_bodies(sim, true);  // the state at t = 0, before the first collision
   // The fluid in a covered cell starts moving with the solid there (as in
   // waLBerla's initializeDomainForPSM): u = (1 - B) u_fluid + B u_s.
-  const auto [nx, ny, nz] = lat.cells();
+  const int nx = lat.cells()[0], ny = lat.cells()[1], nz = lat.cells()[2];
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x) {
@@ -158,7 +158,7 @@ void CouplingNT::map_body(const Simulation& sim, std::size_t body, int me, bool 
   const bodies::Bodies& b = sim.bodies();
   const Domain& domain = sim.domain();
   const fluid::Lattice& lat = sim.lattice();
-  const auto [nx, ny, nz] = lat.cells();
+  const int nx = lat.cells()[0], ny = lat.cells()[1], nz = lat.cells()[2];
   const bool periodic_y = domain.boundary(1) != Boundary::walls;
   Mapping& m = mapping_[body];
   const auto shifts = image_shifts(domain, m.offset);

@@ -20,6 +20,11 @@ class Snapshots {
   static constexpr std::size_t kBodyValues = 13, kSphereValues = 4;
 
   void reserve(std::size_t frames, const Bodies& bodies);
+  /// Bytes one frame of `bodies` takes.
+  static double frame_bytes(const Bodies& bodies) {
+    return sizeof(double) * (kBodyValues * static_cast<double>(bodies.size()) +
+                             kSphereValues * static_cast<double>(bodies.sphere_count()));
+  }
   void record(long step, const Bodies& bodies);
 
   std::size_t frames() const { return steps_.size(); }

@@ -25,6 +25,13 @@ AtomicFile::AtomicFile(std::filesystem::path final_path)
     : final_(std::move(final_path)),
       temporary_(final_.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()))) {}
 
+bool AtomicFile::is_temporary(const std::filesystem::path& path) {
+  const std::string name = path.filename().string();
+  const auto tmp = name.rfind(".tmp");
+  return tmp != std::string::npos && tmp + 4 < name.size() &&
+         name.find_first_not_of("0123456789", tmp + 4) == std::string::npos;
+}
+
 AtomicFile::~AtomicFile() {
   if (!committed_) {
     std::error_code ignored;

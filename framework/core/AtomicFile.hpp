@@ -24,6 +24,8 @@ class AtomicFile {
   /// Flushes the temporary to the disk (fsync) and renames it onto the final
   /// path (atomic on one file system).
   void commit();
+  /// Whether `path` is the name of a temporary (`<final>.tmp<pid>`).
+  static bool is_temporary(const std::filesystem::path& path);
   /// Throws RunError: the final file cannot be written, and why.
   [[noreturn]] void fail(const std::string& why) const;
 

@@ -5,10 +5,21 @@
 
 namespace oobleck::fluid {
 
+std::array<int, 3> VelocitySamples::points(std::array<int, 3> cells, int stride) {
+  std::array<int, 3> p{};
+  for (int a = 0; a < 3; ++a) p[a] = (cells[a] - stride / 2 + stride - 1) / stride;
+  return p;
+}
+
+double VelocitySamples::frame_bytes(std::array<int, 3> cells, int stride) {
+  const auto p = points(cells, stride);
+  return 3.0 * sizeof(double) * p[0] * p[1] * static_cast<double>(p[2]);
+}
+
 void VelocitySamples::reserve(std::size_t frames, const Lattice& lattice, int stride) {
   stride_ = stride;
   if (stride_ <= 0) return;
-  for (int a = 0; a < 3; ++a) points_[a] = (lattice.cells()[a] - stride_ / 2 + stride_ - 1) / stride_;
+  points_ = points(lattice.cells(), stride_);
   steps_.reserve(frames);
   values_.reserve(frames * per_frame());
 }

@@ -20,6 +20,10 @@ class VelocitySamples {
  public:
   /// stride 0: no samples (record() does nothing).
   void reserve(std::size_t frames, const Lattice& lattice, int stride);
+  /// Sample points per axis of a lattice of `cells` at `stride`: cells N/2, N/2 + N, ...
+  static std::array<int, 3> points(std::array<int, 3> cells, int stride);
+  /// Bytes one frame takes.
+  static double frame_bytes(std::array<int, 3> cells, int stride);
   void record(long step, const Lattice& lattice);
 
   bool enabled() const { return stride_ > 0; }

@@ -276,15 +276,9 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
                                              " asks for fluid snapshots, but the scenario has no fluid module.");
   if (snapshot_every_ > 0) {
     const auto frames = static_cast<std::size_t>(sim.clock().total_steps / snapshot_every_ + 2);
-    double per_frame =
-        sizeof(double) * (bodies::Snapshots::kBodyValues * static_cast<double>(sim.bodies().size()) +
-                          bodies::Snapshots::kSphereValues * static_cast<double>(sim.bodies().sphere_count()));
-    if (fluid_stride > 0) {
-      const auto c = sim.lattice().cells();
-      per_frame += 3.0 * sizeof(double) * std::ceil(c[0] / static_cast<double>(fluid_stride)) *
-                   std::ceil(c[1] / static_cast<double>(fluid_stride)) *
-                   std::ceil(c[2] / static_cast<double>(fluid_stride));
-    }
+    const double per_frame =
+        bodies::Snapshots::frame_bytes(sim.bodies()) +
+        (fluid_stride > 0 ? fluid::VelocitySamples::frame_bytes(sim.lattice().cells(), fluid_stride) : 0.0);
     refuse_beyond_memory(
         static_cast<double>(frames) * per_frame,
         "keeping " + std::to_string(frames) + " snapshots (output.snapshot_every = " + std::to_string(snapshot_every_) +

@@ -377,13 +377,8 @@ void lock_output_directory(const std::filesystem::path& directory) {
   // Holding it, no other run writes here: temporaries left (`<file>.tmp<pid>`,
   // AtomicFile) are those of a run that was killed, and go.
   std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(directory, ec)) {
-    const std::string name = entry.path().filename().string();
-    const auto tmp = name.rfind(".tmp");
-    if (tmp != std::string::npos && tmp + 4 < name.size() &&
-        name.find_first_not_of("0123456789", tmp + 4) == std::string::npos)
-      std::filesystem::remove(entry.path(), ec);
-  }
+  for (const auto& entry : std::filesystem::directory_iterator(directory, ec))
+    if (AtomicFile::is_temporary(entry.path())) std::filesystem::remove(entry.path(), ec);
 }
 
 RunFiles write_run_output(const Run& run, const std::filesystem::path& directory) {

@@ -158,6 +158,7 @@ void Observers::configure(const ConfigNode& own, Simulation& sim) {
     pair_forces_.reserve(rows);
   }
   refuse_beyond_memory(
+      // the step column, and a few for the per-phase timings declared after the modules
       static_cast<double>(rows) * sizeof(double) * static_cast<double>(ts.columns().size() + 3),
       "the time series of " + std::to_string(rows) + " rows (modules.observers.every = " + std::to_string(every_) + ")",
       "raise modules.observers.every.");

@@ -47,6 +47,7 @@ if(OOBLECK_SANITIZE)
   # Every report is an error: a sanitized test fails at its first finding.
   # -O1 and line tables only (-g1) keep the instrumented build within minutes.
   add_compile_options(-fsanitize=${OOBLECK_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
+  add_compile_definitions(OOBLECK_SANITIZED)
   add_link_options(-fsanitize=${OOBLECK_SANITIZE})
 endif()
 if(OOBLECK_OPENMP)

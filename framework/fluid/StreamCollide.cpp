@@ -55,14 +55,22 @@ inline __attribute__((always_inline)) void store_f(P* p, const Pack& f, double w
   }
 }
 
-/// The sweep over the interior cells, populations stored as P. `flatten` inlines everything it calls
-/// (the unrolled lambdas of the collision and the lane sums included):
-/// GCC's limits otherwise depend on -march, and with -march=native on an
-/// Intel Xeon that GCC 12 takes for rocketlake it called the lane sums
-/// out of line, spilling every pack around each call (-4 % on the coupled
-/// sweep, `tools/bench_ab`).
+/// `flatten` inlines everything a sweep calls (the unrolled lambdas of the
+/// collision and the lane sums included): GCC's limits otherwise depend on
+/// -march, and with -march=native on an Intel Xeon that GCC 12 takes for
+/// rocketlake it called the lane sums out of line, spilling every pack
+/// around each call (-4 % on the coupled sweep, `tools/bench_ab`). The
+/// sanitized builds leave it out: instrumented, the 64 flattened sweeps
+/// take GCC ten minutes, and their speed does not matter there.
+#if defined(OOBLECK_SANITIZED)
+#define OOBLECK_FLATTEN
+#else
+#define OOBLECK_FLATTEN __attribute__((flatten))
+#endif
+
+/// The sweep over the interior cells, populations stored as P.
 template <class P, class S, bool Forced, bool Streaming, SolidOperator Solid>
-__attribute__((flatten)) void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
+OOBLECK_FLATTEN void sweep(Lattice& lat, const Relaxation& r, bool wrap_x) {
   constexpr int Q = S::Q;
   constexpr int W = kPackWidth;
   constexpr int kPrefetchCells = kPrefetchBytes / sizeof(P);

@@ -20,9 +20,11 @@ install(TARGETS cundall_strack rolling_friction LIBRARY DESTINATION ${CMAKE_INST
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/framework/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oobleck/framework
         FILES_MATCHING PATTERN "*.hpp" PATTERN "app" EXCLUDE)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/sweep ${PROJECT_SOURCE_DIR}/tools/rheology
-                 ${PROJECT_SOURCE_DIR}/tools/plot_run ${PROJECT_SOURCE_DIR}/tools/speed_accuracy
+                 ${PROJECT_SOURCE_DIR}/tools/compare ${PROJECT_SOURCE_DIR}/tools/plot_run
+                 ${PROJECT_SOURCE_DIR}/tools/speed_accuracy
         DESTINATION ${CMAKE_INSTALL_DATADIR}/oobleck/tools)
-install(FILES ${PROJECT_SOURCE_DIR}/tools/oobleck_runs.py DESTINATION ${CMAKE_INSTALL_DATADIR}/oobleck/tools)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/oobleck_runs.py ${PROJECT_SOURCE_DIR}/tools/oobleck_campaign.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/oobleck/tools)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/oobleck/scenarios)
 
 install(EXPORT oobleckTargets NAMESPACE oobleck:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/oobleck)

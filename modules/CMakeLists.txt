@@ -17,5 +17,6 @@ add_library(oobleck_modules OBJECT
   shape_clumps/ClumpGenerator.cpp
   shape_clumps/MassProperties.cpp
   shape_clumps/ShapeClumps.cpp
+  shape_clumps/SizeDistribution.cpp
 )
 target_link_libraries(oobleck_modules PUBLIC oobleck_framework oobleck_options)

@@ -12,6 +12,11 @@
 # the explicit strategy at 64.
 # Keys that matter: domain.shear_rate (sigma / sigma_0), modules.shape_clumps.
 # packing.volume_fraction, modules.friction_luding.mu, modules.critical_load.force.
+# Variants (--variant NAME): lattice (as written); stokes_drag (no lattice:
+# each sphere feels its isolated Stokes drag and torque against the imposed
+# shear flow, besides lubrication and contacts); coulomb (friction at every
+# loaded contact, no critical load); explicit (contacts and lubrication
+# stepped explicitly, the sub-steps short enough for the stiffest law).
 name: quickstart
 units:
   dx: 1 um
@@ -38,3 +43,8 @@ modules:
   critical_load: {force: 1.0e-10 N}
   friction_luding: {mu: 0.5, stiffness: 0.25 N/m}
   observers: {every: 20, discard_strain: 0.5}
+variants:  # oobleck run FILE --variant NAME; tools/sweep --set variant=NAME,NAME
+  lattice: {}  # the file as written
+  stokes_drag: {modules: {fluid_lbm: null, coupling_nt: null, coupling_stokes_drag: {}}}
+  coulomb: {modules: {critical_load: null, coulomb: {}}}
+  explicit: {contacts: {integration: explicit}, modules: {lubrication: {integration: explicit}}}

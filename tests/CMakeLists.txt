@@ -24,6 +24,7 @@ add_executable(oobleck_tests
   unit/test_store_choice.cpp
   unit/test_timeseries.cpp
   unit/test_units.cpp
+  unit/test_variants.cpp
   physics/test_clumps.cpp
   physics/test_coupling.cpp
   physics/test_contacts.cpp
@@ -67,14 +68,18 @@ catch_discover_tests(oobleck_tests TEST_SPEC "~[slow]" PROPERTIES ENVIRONMENT "O
 catch_discover_tests(oobleck_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " PROPERTIES LABELS slow ENVIRONMENT
                      "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
 
-# The Python tools end to end (tools/sweep, tools/rheology, tools/speed_accuracy, tools/bench_ab).
-add_test(NAME "tools: a sweep collects its runs and tools/rheology draws the paper's figures"
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sweep.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties("tools: a sweep collects its runs and tools/rheology draws the paper's figures"
-                     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
-add_test(NAME "tools: speed_accuracy charts error against wall time"
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_speed_accuracy.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties("tools: speed_accuracy charts error against wall time" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
+# The Python tools end to end, each a script given the source and build
+# folders; its runs take one OpenMP thread each.
+function(tool_test name script)
+  add_test(NAME "tools: ${name}" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/${script} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties("tools: ${name}" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
+endfunction()
+tool_test("a sweep collects its runs and tools/rheology draws the paper's figures" test_sweep.sh)
+tool_test("compare gives each observable's verdict between variants" test_compare.sh)
+tool_test("a campaign records its runs' summaries and resumes from them without rerunning" test_campaign.sh)
+tool_test("rheology recovers the paper's mu(Iv) and phi(Iv) parameters from a noisy synthetic table"
+          test_rheology_fit.sh)
+tool_test("speed_accuracy charts error against wall time" test_speed_accuracy.sh)
 add_test(NAME "tools: bench_ab alternates builds and reports each phase's median and range"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_ab.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME "install: the installed tree runs, builds a plugin out of tree with find_package(oobleck), and packs as a DEB"

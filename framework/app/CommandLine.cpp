@@ -8,9 +8,12 @@
 namespace oobleck::app {
 
 const char* const kUsage = R"(usage:
-  oobleck run SCENARIO.yaml [--set key=value]... [--out DIR] [--threads N] [--restart CHECKPOINT]
+  oobleck run SCENARIO.yaml [--variant NAME] [--set key=value]... [--out DIR] [--threads N]
+                            [--restart CHECKPOINT]
+                                     NAME: one of the scenario's variants (its overlay applies before --set);
                                      continues from CHECKPOINT (<out>/<name>.checkpoint) when given
-  oobleck check SCENARIO.yaml [--set key=value]...   validate; print units and pipeline
+  oobleck check SCENARIO.yaml [--variant NAME] [--set key=value]...
+                                     validate; print units, pipeline and the scenario's variants
   oobleck modules                                    registered modules and their parameters
   oobleck bench fluid [--size 64,128] [--threads 1,2] [--stencil D3Q19|D3Q27]
                       [--collision trt|bgk] [--precision double|float] [--seconds S] [--rounds N]
@@ -68,6 +71,11 @@ CommandLine parse_command_line(int argc, char** argv) {
       cl.overrides.push_back(value());
     else if (a.rfind("--set=", 0) == 0)
       cl.overrides.push_back(a.substr(6));
+    else if (a == "--variant") {
+      if (!cl.variant.empty()) throw InputError("option --variant is given twice; a run models one variant.");
+      cl.variant = value();
+      if (cl.variant.empty()) throw InputError("option --variant needs a variant's name.");
+    }
     else if (a == "--out")
       cl.out = value();
     else if (a == "--restart")

@@ -10,6 +10,7 @@ struct CommandLine {
   std::string command;                   // run | check | modules | bench | help | version
   std::vector<std::string> positional;   // scenario file, bench target
   std::vector<std::string> overrides;    // --set key=value
+  std::string variant;                   // --variant NAME ("" for none)
   std::optional<std::string> out;        // --out DIR
   std::optional<std::string> restart;    // --restart CHECKPOINT
   std::optional<int> threads;            // --threads N

@@ -29,14 +29,37 @@ std::string scenario_path(const CommandLine& cl) {
   return cl.positional.front();
 }
 
+/// " --variant NAME" when one was chosen, for the commands a message suggests.
+std::string variant_option(const CommandLine& cl) { return cl.variant.empty() ? "" : " --variant " + cl.variant; }
+
 void warn_about_groups(const Run& run) {
   for (const auto& g : run.simulation().units().groups())
     if (g.exceeded()) spdlog::warn("{} = {:.4g} exceeds its limit {:.4g} ({})", g.name, g.value, *g.limit, g.meaning);
 }
 
+/// Checks the blocks of each variant the run does not model (Run::check_blocks),
+/// so that a mistake in one is found before any run, not when it is chosen.
+void check_other_variants(const CommandLine& cl, const Scenario& scenario) {
+  for (const auto& v : scenario.variants()) {
+    if (v == cl.variant) continue;
+    try {
+      Run::check_blocks(Scenario::from_file(scenario_path(cl), cl.overrides, v));
+    } catch (const InputError& e) {
+      throw InputError("variant '" + v + "': " + e.what());
+    }
+  }
+}
+
 int check(const CommandLine& cl) {
-  const Run run(Scenario::from_file(scenario_path(cl), cl.overrides));
+  const Scenario scenario = Scenario::from_file(scenario_path(cl), cl.overrides, cl.variant);
+  const Run run(scenario);
+  check_other_variants(cl, scenario);
   std::cout << run.describe();
+  if (!scenario.variants().empty()) {
+    std::string list;
+    for (const auto& v : scenario.variants()) list += (list.empty() ? "" : ", ") + v;
+    std::cout << "variants: " << list << " (oobleck check " << scenario_path(cl) << " --variant NAME)\n";
+  }
   warn_about_groups(run);
   std::cout << "ok\n";
   return 0;
@@ -66,7 +89,9 @@ int run(const CommandLine& cl) {
 #if defined(_OPENMP)
   if (cl.threads) omp_set_num_threads(*cl.threads);
 #endif
-  Run run(Scenario::from_file(scenario_path(cl), cl.overrides));
+  const Scenario scenario = Scenario::from_file(scenario_path(cl), cl.overrides, cl.variant);
+  Run run(scenario);
+  check_other_variants(cl, scenario);
   if (cl.out) run.set_output_directory(*cl.out);
   prepare_output_directory(run.output_directory());
   lock_output_directory(run.output_directory());
@@ -85,7 +110,7 @@ int run(const CommandLine& cl) {
     throw RunError("run '" + run.name() + "' failed at step " + std::to_string(run.simulation().clock().step) + ": " +
                    e.what() +
                    (kept ? "\nThe last checkpoint is " + run.checkpoint().string() + " (oobleck run " +
-                               scenario_path(cl) + " --restart " + run.checkpoint().string() + ")."
+                               scenario_path(cl) + variant_option(cl) + " --restart " + run.checkpoint().string() + ")."
                          : std::string()));
   }
   run.save_checkpoint(run.checkpoint());
@@ -104,7 +129,7 @@ int run(const CommandLine& cl) {
         "stopped by signal {} after step {} of {}; wrote {} and the output so far. Continue with: oobleck run {} "
         "--restart {}",
         static_cast<int>(stop_signal), run.simulation().clock().step, run.simulation().clock().total_steps,
-        run.checkpoint().string(), scenario_path(cl), run.checkpoint().string());
+        run.checkpoint().string(), scenario_path(cl) + variant_option(cl), run.checkpoint().string());
     return 128 + stop_signal;
   }
   spdlog::info("done: {} steps in {:.2f} s; wrote {}, {}{}, {}", run.simulation().clock().step, run.wall_seconds(),

@@ -1,5 +1,6 @@
 #include "framework/core/Scenario.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <set>
@@ -49,19 +50,54 @@ YAML::Node parse(const std::string& text, const std::string& label) {
 constexpr std::uintmax_t kLargestScenario = 16u << 20;
 /// Longest run name: it names files, and file systems allow 255 bytes.
 constexpr std::size_t kLongestName = 200;
+/// Longest variant name: it joins the run's name in file names.
+constexpr std::size_t kLongestVariant = 64;
 
 /// Whether `name` can name the run's files inside the output folder: a plain
-/// file name of letters, digits and . _ + -, not starting with a dot.
-bool plain_file_name(const std::string& name) {
-  if (name.empty() || name.size() > kLongestName || name.front() == '.') return false;
+/// file name of at most `longest` letters, digits and . _ + -, not starting with a dot.
+bool plain_file_name(const std::string& name, std::size_t longest = kLongestName) {
+  if (name.empty() || name.size() > longest || name.front() == '.') return false;
   for (const char c : name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' || c == '+')) return false;
   return true;
 }
 
+std::string line_of(const YAML::Node& node, const std::string& label) {
+  return label + ":" + std::to_string(node.Mark().line + 1) + ": ";
+}
+
+/// Merges the overlay `overlay` into the block `target` (Scenario.hpp): a
+/// block into a block key by key, null removes the key, anything else
+/// replaces it. `path` is target's dotted path, `origin` the overlay's.
+void merge(YAML::Node target, const YAML::Node& overlay, const std::string& path, const std::string& origin,
+           const std::string& label) {
+  for (const auto& entry : overlay) {
+    const std::string key = entry.first.Scalar();
+    const std::string full = path.empty() ? key : path + "." + key;
+    const YAML::Node& value = entry.second;
+    const YAML::Node& existing = target;  // read through const: a lookup must not insert the key
+    const YAML::Node present = existing[key];
+    if (path.empty() && key == "variants")
+      throw InputError(line_of(entry.first, label) + origin + ": a variant cannot declare variants of its own.");
+    if (value.IsNull()) {
+      if (!present.IsDefined())
+        throw InputError(line_of(entry.first, label) + origin + "." + full + ": null removes '" + full +
+                         "', which the scenario does not set; a variant removes only what the scenario has.");
+      target.remove(key);
+    } else if (value.IsMap() && present.IsDefined() && present.IsMap()) {
+      merge(present, value, full, origin, label);
+    } else if (present.IsDefined()) {
+      target[key] = value;
+    } else {
+      target.force_insert(entry.first, value);  // the overlay's key node: messages give its line
+    }
+  }
+}
+
 }  // namespace
 
-Scenario Scenario::from_file(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+Scenario Scenario::from_file(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                             const std::string& variant) {
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(file, error);
   if (error || !std::filesystem::exists(status))
@@ -82,22 +118,61 @@ Scenario Scenario::from_file(const std::filesystem::path& file, const std::vecto
   std::filesystem::path dir = file.parent_path();
   if (dir.empty()) dir = ".";
   source->directory = dir.string();
-  return Scenario(parse(text.str(), file.string()), source, dir, overrides);
+  return Scenario(parse(text.str(), file.string()), source, dir, overrides, variant);
 }
 
 Scenario Scenario::from_text(const std::string& yaml, const std::string& label,
-                             const std::vector<std::string>& overrides, const std::filesystem::path& directory) {
+                             const std::vector<std::string>& overrides, const std::filesystem::path& directory,
+                             const std::string& variant) {
   auto source = std::make_shared<ConfigSource>();
   source->file = label;
   source->directory = directory.string();
-  return Scenario(parse(yaml, label), source, directory, overrides);
+  return Scenario(parse(yaml, label), source, directory, overrides, variant);
 }
 
 Scenario::Scenario(YAML::Node root, std::shared_ptr<ConfigSource> source, std::filesystem::path directory,
-                   const std::vector<std::string>& overrides)
+                   const std::vector<std::string>& overrides, const std::string& variant)
     : root_(std::move(root)), directory_(std::move(directory)) {
+  choose_variant(variant, source->file);
   for (const auto& o : overrides) apply(o, *source);
   source_ = std::move(source);
+}
+
+void Scenario::choose_variant(const std::string& variant, const std::string& label) {
+  const YAML::Node& root = root_;
+  const YAML::Node declared = root["variants"];
+  if (declared.IsDefined()) {
+    if (!declared.IsMap() && !declared.IsNull())
+      throw InputError(line_of(declared, label) +
+                       "variants must be a block of 'name: {overlay}' entries, e.g. variants: {coulomb: {modules: "
+                       "{critical_load: null, coulomb: {}}}}.");
+    for (const auto& entry : declared) {
+      const std::string name = entry.first.Scalar();
+      if (!plain_file_name(name, kLongestVariant))
+        throw InputError(line_of(entry.first, label) + "variants: '" + name + "' is not a plain name of at most " +
+                         std::to_string(kLongestVariant) +
+                         " letters, digits and . _ + -, not starting with a dot (it joins the run's file names).");
+      if (!entry.second.IsMap() && !entry.second.IsNull())
+        throw InputError(line_of(entry.second, label) + "variants." + name +
+                         " must be a block of the keys it sets, e.g. {modules: {critical_load: null}}.");
+      variants_.push_back(name);
+    }
+    root_.remove("variants");
+  }
+  if (variant.empty()) return;
+  if (std::find(variants_.begin(), variants_.end(), variant) == variants_.end()) {
+    std::string list;
+    for (const auto& v : variants_) list += (list.empty() ? "" : ", ") + v;
+    const std::string hint = closest_name(variant, variants_);
+    throw InputError("--variant '" + variant + "': " + label +
+                     (variants_.empty() ? " declares no variants (a top-level 'variants:' block names them)."
+                                        : " declares " + list + "." + (hint.empty() ? "" : " " + hint)));
+  }
+  variant_ = variant;
+  const YAML::Node overlay = declared[variant];
+  if (overlay.IsNull()) return;
+  variant_names_run_ = overlay["name"].IsDefined();
+  merge(root_, overlay, "", "variants." + variant, label);
 }
 
 void Scenario::apply(const std::string& assignment, ConfigSource& source) {
@@ -141,14 +216,23 @@ std::string Scenario::name() const {
     if (!plain_file_name(name))
       throw InputError(source_->file + ":" + std::to_string(root_["name"].Mark().line + 1) + ": name: '" + name +
                        "' is not " + allowed + ".");
-    return name;
+    return with_variant(name);
   }
   const std::filesystem::path p(source_->file);
   const std::string stem = p.has_stem() ? p.stem().string() : std::string("scenario");
   if (!plain_file_name(stem))
     throw InputError(source_->file + ": the run is named after the file, '" + stem + "', which is not " + allowed +
                      "; give the scenario a name: key.");
-  return stem;
+  return with_variant(stem);
+}
+
+std::string Scenario::with_variant(const std::string& name) const {
+  if (variant_.empty() || variant_names_run_) return name;
+  const std::string joined = name + "-" + variant_;
+  if (!plain_file_name(joined))
+    throw InputError(source_->file + ": the run's name with its variant, '" + joined + "', is longer than " +
+                     std::to_string(kLongestName) + " characters; give variants." + variant_ + " a name: key.");
+  return joined;
 }
 
 }  // namespace oobleck

@@ -24,11 +24,14 @@ class Timeseries {
     std::string doc;
     std::vector<double> values;  // lattice units; NaN where not observed at a row's step
     Values allowed = Values::finite;
+    std::string symbol;  // the paper's short name, for summary.json's "rheology" block and the tools; "" for none
   };
 
-  /// Declares a column (or returns the existing one of that name).
+  /// Declares a column (or returns the existing one of that name). A column
+  /// with a `symbol` is one of the quantities the paper reports ("mu", "Iv",
+  /// "eta_r", ...): its steady mean and error also appear under that name.
   int declare(const std::string& name, Dimension dimension, const std::string& doc,
-              Values allowed = Values::finite);
+              Values allowed = Values::finite, const std::string& symbol = "");
   /// Reserves room for `rows` observations in every column.
   void reserve(std::size_t rows);
   /// Records value (lattice units) of column `id` at `step`; a new step opens

@@ -147,7 +147,31 @@ const Schema& Run::schema() {
   return s;
 }
 
-Run::Run(const Scenario& scenario) : name_(scenario.name()) {
+void Run::check_blocks(const Scenario& scenario) {
+  const YAML::Node& root = scenario.root();
+  const auto source = scenario.source();
+  const ConfigNode units_node(root["units"], Units::schema(), "units", source, nullptr);
+  const ConfigNode fluid_node(root["fluid"], Units::fluid_schema(), "fluid", source, nullptr);
+  const Units units = Units::from_config(units_node, fluid_node);
+  const ConfigNode top(without_modules(root), schema(), "", source, &units);
+  const YAML::Node modules = root["modules"];
+  if (!modules || !modules.IsMap()) return;  // the scenario's own Run refuses that
+  for (const auto& item : modules) {
+    const std::string name = item.first.as<std::string>();
+    const ModuleEntry* entry = ModuleRegistry::instance().find(name);
+    if (!entry) {
+      try {
+        ModuleRegistry::instance().create(name);  // its message lists the modules there are
+      } catch (const InputError& e) {
+        throw InputError(source->file + ":" + std::to_string(item.first.Mark().line + 1) + ": modules: " + e.what());
+      }
+      throw std::logic_error("Run: the registry creates module '" + name + "' but does not find it");
+    }
+    const ConfigNode own(item.second, *entry->schema, "modules." + name, source, &units);
+  }
+}
+
+Run::Run(const Scenario& scenario) : name_(scenario.name()), variant_(scenario.variant()) {
   const YAML::Node& root = scenario.root();
   const auto source = scenario.source();
 
@@ -242,6 +266,7 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()) {
                        resource + "; a scenario has one module for it (remove one of them).");
   }
   resolved_ = YAML::Clone(top.resolved());
+  if (!variant_.empty()) resolved_["name"] = name_;  // the variant's run, rerunnable as it stands
   for (const std::string& name : configure_order(accesses)) {
     // the registry named each module as the scenario did (ModuleRegistry::create)
     const auto it = std::find_if(built.begin(), built.end(), [&](const auto& m) { return m->name() == name; });
@@ -304,7 +329,8 @@ std::string Run::resolved_config() const {
 
 std::string Run::describe() const {
   std::ostringstream s;
-  s << "scenario '" << name_ << "': " << sim_->clock().total_steps << " fluid steps\n";
+  s << "scenario '" << name_ << "'" << (variant_.empty() ? "" : " (variant " + variant_ + ")") << ": "
+    << sim_->clock().total_steps << " fluid steps\n";
   for (const auto& line : plugin_log_) s << "  " << line << "\n";
   s << "units:\n" << sim_->units().describe();
   s << "domain:\n" << sim_->domain().describe();

@@ -26,12 +26,19 @@ class Run {
   /// Throws InputError for anything wrong with the scenario.
   explicit Run(const Scenario& scenario);
 
+  /// Checks every block of a scenario against its schema (keys, types, units,
+  /// ranges, module names) without building the run: how `oobleck check` and
+  /// `oobleck run` check the variants they do not model. Throws InputError.
+  static void check_blocks(const Scenario& scenario);
+
   Simulation& simulation() { return *sim_; }
   const Simulation& simulation() const { return *sim_; }
   Scheduler& scheduler() { return *scheduler_; }
   const Scheduler& scheduler() const { return *scheduler_; }
 
   const std::string& name() const { return name_; }
+  /// The scenario's variant this run models, "" for none (Scenario.hpp).
+  const std::string& variant() const { return variant_; }
   /// The scenario with every default filled in, as YAML text.
   std::string resolved_config() const;
   const std::vector<std::string>& plugin_log() const { return plugin_log_; }
@@ -74,6 +81,7 @@ class Run {
   std::unique_ptr<Scheduler> scheduler_;
   YAML::Node resolved_;
   std::string name_;
+  std::string variant_;
   std::vector<std::string> plugin_log_;
   std::filesystem::path output_directory_;
   bool write_fields_ = true;

@@ -235,6 +235,7 @@ Json summary(const Run& run) {
   const Timeseries& ts = sim.timeseries();
   Json j = Json::object();
   j["scenario"] = run.name();
+  if (!run.variant().empty()) j["variant"] = run.variant();
   j["steps"] = sim.clock().step;
   j["complete"] = sim.clock().step >= sim.clock().total_steps;  // false after a signal stopped it
   j["time"] = u.to_si(sim.clock().time(), dim::time);
@@ -293,28 +294,21 @@ Json summary(const Run& run) {
     o["mean"] = steady.mean;
     o["err"] = steady.error;
     o["unit"] = u.label(c.dimension);
+    if (!c.symbol.empty()) o["symbol"] = c.symbol;
     averages.emplace_back(c.name, steady);
   }
-  // The paper's quantities under short names, for sweeps (tools/sweep, tools/rheology).
-  const std::pair<const char*, const char*> rheology[] = {{"mu", "macroscopic_friction"},
-                                                          {"Iv", "viscous_number"},
-                                                          {"P", "pressure"},
-                                                          {"sigma_shear", "stress_xy"},
-                                                          {"eta_r", "relative_viscosity"},
-                                                          {"phi", "volume_fraction"},
-                                                          {"Z", "coordination_number"},
-                                                          {"Z_backbone", "coordination_number_backbone"},
-                                                          {"frictional_fraction", "frictional_fraction"}};
+  // The paper's quantities under the short names their columns declare, for
+  // the tools (tools/sweep, tools/rheology, tools/compare).
+  for (std::size_t k = 0; k < ts.columns().size(); ++k)
+    if (const std::string& symbol = ts.columns()[k].symbol; !symbol.empty()) {
+      j["rheology"][symbol]["mean"] = averages[k].second.mean;
+      j["rheology"][symbol]["err"] = averages[k].second.error;
+    }
   auto average = [&](const std::string& column) -> const BlockAverage* {
     for (const auto& [name, a] : averages)
       if (name == column) return &a;
     return nullptr;
   };
-  for (const auto& [short_name, column] : rheology)
-    if (const BlockAverage* a = average(column)) {
-      j["rheology"][short_name]["mean"] = a->mean;
-      j["rheology"][short_name]["err"] = a->error;
-    }
   const BlockAverage* sigma = average("stress_xy");
   for (const auto& g : u.groups())
     if (g.name == "sigma_0" && sigma) {  // reported in SI: sigma_tilde = sigma_shear / sigma_0

@@ -84,7 +84,8 @@ void Observers::configure(const ConfigNode& own, Simulation& sim) {
   }
   if (bodies_) {
     bodies_energy_ = ts.declare("bodies_kinetic_energy", dim::energy, "kinetic energy of the bodies");
-    volume_fraction_ = ts.declare("volume_fraction", dim::none, "solid volume of the bodies over the box volume");
+    volume_fraction_ = ts.declare("volume_fraction", dim::none, "solid volume of the bodies over the box volume",
+                                  Timeseries::Values::finite, "phi");
     for (int a = 0; a < 3; ++a)
       bodies_momentum_[a] = ts.declare(std::string("bodies_momentum_") + axes[a], kMomentum,
                                        std::string("total momentum of the bodies along ") + axes[a]);
@@ -101,9 +102,12 @@ void Observers::configure(const ConfigNode& own, Simulation& sim) {
     sim.set_result("validation.radius_lattice", sim.bodies().equivalent_radius(0));
   }
   // The stress: always its total; each particle part only where a module makes it.
-  stress_xy_ = ts.declare("stress_xy", dim::stress, "sigma_xy of the suspension: fluid, hydrodynamic and pair parts");
-  normal_difference_[0] = ts.declare("normal_stress_difference_1", dim::stress, "N1 = sigma_xx - sigma_yy");
-  normal_difference_[1] = ts.declare("normal_stress_difference_2", dim::stress, "N2 = sigma_yy - sigma_zz");
+  stress_xy_ = ts.declare("stress_xy", dim::stress, "sigma_xy of the suspension: fluid, hydrodynamic and pair parts",
+                          Timeseries::Values::finite, "sigma_shear");
+  normal_difference_[0] = ts.declare("normal_stress_difference_1", dim::stress, "N1 = sigma_xx - sigma_yy",
+                                     Timeseries::Values::finite, "N1");
+  normal_difference_[1] = ts.declare("normal_stress_difference_2", dim::stress, "N2 = sigma_yy - sigma_zz",
+                                     Timeseries::Values::finite, "N2");
   const contacts::PairSlots& slots = sim.pair_slots();
   const bool made[] = {fluid_ && bodies_, static_cast<bool>(slots.lubrication), static_cast<bool>(slots.normal),
                        static_cast<bool>(slots.tangential)};
@@ -113,14 +117,17 @@ void Observers::configure(const ConfigNode& own, Simulation& sim) {
       stress_part_[k] =
           ts.declare(std::string("stress_xy_") + parts[k], dim::stress,
                      std::string("sigma_xy, ") + parts[k] + " part (modules/observers/SuspensionStress.hpp)");
-  if (bodies_) pressure_ = ts.declare("pressure", dim::stress, "particle pressure P = -tr(sigma_particle) / 3");
+  if (bodies_)
+    pressure_ = ts.declare("pressure", dim::stress, "particle pressure P = -tr(sigma_particle) / 3",
+                           Timeseries::Values::finite, "P");
   if (sim.domain().sheared()) {
-    relative_viscosity_ = ts.declare("relative_viscosity", dim::none, "eta_r = sigma_xy / (eta_f shear_rate)");
+    relative_viscosity_ = ts.declare("relative_viscosity", dim::none, "eta_r = sigma_xy / (eta_f shear_rate)",
+                                     Timeseries::Values::finite, "eta_r");
     if (bodies_) {
       mu_ = ts.declare("macroscopic_friction", dim::none, "mu = sigma_shear / P (NaN at P = 0)",
-                       Timeseries::Values::may_be_undefined);
+                       Timeseries::Values::may_be_undefined, "mu");
       viscous_number_ = ts.declare("viscous_number", dim::none, "Iv = eta_f |shear_rate| / P (NaN at P = 0)",
-                                   Timeseries::Values::may_be_undefined);
+                                   Timeseries::Values::may_be_undefined, "Iv");
     }
   }
   contacts_ = sim.pair_slots().any();
@@ -136,13 +143,15 @@ void Observers::configure(const ConfigNode& own, Simulation& sim) {
     frictional_count_ = ts.declare("frictional_contacts", dim::none, "pairs the friction gate holds frictional");
     frictional_fraction_ =
         ts.declare("frictional_fraction", dim::none, "f = frictional contacts / contacts (NaN without contacts)",
-                   Timeseries::Values::may_be_undefined);
+                   Timeseries::Values::may_be_undefined, "frictional_fraction");
     coordination_frictional_ =
         ts.declare("coordination_number_frictional", dim::none, "Z_f = 2 frictional contacts / bodies");
-    coordination_ = ts.declare("coordination_number", dim::none, "Z = 2 contacts / bodies");
+    coordination_ =
+        ts.declare("coordination_number", dim::none, "Z = 2 contacts / bodies", Timeseries::Values::finite, "Z");
     backbone_ =
         ts.declare("coordination_number_backbone", dim::none,
-                   "Z without rattlers (bodies with fewer than 4 contacts, 2 if frictional), peeled repeatedly");
+                   "Z without rattlers (bodies with fewer than 4 contacts, 2 if frictional), peeled repeatedly",
+                   Timeseries::Values::finite, "Z_backbone");
     rattler_count_ = sim.pair_slots().gate ? 2 : 4;
   }
   pair_resistance_ = own.boolean("pair_resistance");

@@ -15,6 +15,7 @@
 #include "framework/sim/Simulation.hpp"
 #include "modules/shape_clumps/BodyFile.hpp"
 #include "modules/shape_clumps/ClumpGenerator.hpp"
+#include "modules/shape_clumps/SizeDistribution.hpp"
 
 namespace oobleck {
 
@@ -42,6 +43,17 @@ const Schema& ShapeClumps::schema() {
     packing->real("gap", dim::length, "smallest surface distance between bodies (to a wall: half of it)").fallback("0");
     packing->integer("seed", "random seed: the same seed gives the same packing").fallback("1").at_least(0);
     packing
+        ->choice("sizes", {"gaussian", "lognormal", "bidisperse"},
+                 "radius distribution (SizeDistribution.hpp): gaussian or lognormal of mean radius and standard "
+                 "deviation radius_std, cut at 3 sigma (of ln a for lognormal); bidisperse: radius and size_ratio x "
+                 "radius")
+        .fallback("gaussian");
+    packing->real("size_ratio", dim::none, "bidisperse: large over small radius (Mari et al. 2014: 1.4)").above(1);
+    packing->real("large_volume_share", dim::none,
+                  "bidisperse: share of the solid volume in the large bodies (Mari et al. 2014: 0.5)")
+        .above(0)
+        .below(1);
+    packing
         ->choice("motion", {"rest", "affine"},
                  "motion at t = 0: at rest, or that of the imposed shear, u_x = shear_rate (y - L_y / 2) and spin "
                  "-shear_rate / 2 about z (for a fluid that starts in shear flow)")
@@ -58,8 +70,10 @@ const Schema& ShapeClumps::schema() {
         "Rigid bodies as clumps of spheres (a sphere is the one-sphere clump): shapes, mass properties, placement, "
         "and their motion each sub-step.");
     s.choice("shape", {"sphere", "clump", "rod"}, "body shape").fallback("sphere");
-    s.real("radius", dim::length, "mean equivalent-volume radius a").above(0);
-    s.real("radius_std", dim::length, "standard deviation of the radius (Gaussian, cut at 3 sigma)").fallback("0");
+    s.real("radius", dim::length, "mean equivalent-volume radius a (packing.sizes: bidisperse: the small bodies')")
+        .above(0);
+    s.real("radius_std", dim::length, "standard deviation of the radius (packing.sizes: gaussian or lognormal)")
+        .fallback("0");
     s.real("density", dim::density, "body density (default: the fluid's, neutrally buoyant)").above(0);
     s.block("clump", clump, "clump recipe (shape: clump)").fallback("{}");
     s.block("rod", rod, "rod recipe (shape: rod)").fallback("{}");
@@ -199,12 +213,10 @@ void ShapeClumps::configure(const ConfigNode& own, Simulation& sim) {
   } else {
     if (!own.has("packing")) own.fail("packing", "must be given (volume_fraction, gap, seed) for placement: packing.");
     const ConfigNode p = own.block("packing");
-    const double a = need_radius("for a packing"), sigma = own.real("radius_std");
-    if (!(sigma >= 0.0 && 3.0 * sigma < a))
-      own.fail("radius_std", "= " + std::to_string(sigma) + " must be >= 0 and below a third of the radius (" +
-                                 std::to_string(a) + "): the Gaussian is cut at 3 sigma and no radius may reach 0.");
+    const double a = need_radius("for a packing");
+    const SizeDistribution sizes = SizeDistribution::from_config(own, p);
     const double target = p.real("volume_fraction") * domain.volume();
-    const double expected = target / (4.0 / 3.0 * std::numbers::pi * std::pow(a - 3.0 * sigma, 3));
+    const double expected = target / (4.0 / 3.0 * std::numbers::pi * std::pow(sizes.smallest(), 3));
     if (!(expected <= kMostPackedBodies))
       p.fail("volume_fraction", "in this box at radius " + std::to_string(a) + " asks for about " +
                                     std::to_string(expected) + " bodies, more than the " +
@@ -216,25 +228,22 @@ void ShapeClumps::configure(const ConfigNode& own, Simulation& sim) {
                                     " in this box; give a larger volume_fraction (or a smaller radius).");
     // With the gap, every body fills the volume of one grown by gap / 2: past
     // the densest packing of spheres no packing exists.
-    const double gap = p.real("gap"), smallest = a - 3.0 * sigma;
+    const double gap = p.real("gap"), smallest = sizes.smallest();
     if (!(gap >= 0.0 && p.real("volume_fraction") * std::pow(1.0 + 0.5 * gap / smallest, 3) < kDensestPacking))
       p.fail("gap", "= " + std::to_string(gap) + " at volume_fraction " + std::to_string(p.real("volume_fraction")) +
                         " and smallest radius " + std::to_string(smallest) +
                         " leaves no packing: bodies grown by half the gap would fill more than " +
                         std::to_string(kDensestPacking) + " of the box. Give a gap of a few hundredths of the radius.");
-    std::normal_distribution<double> gauss(0.0, 1.0);
-    std::vector<double> radii;
+    const std::vector<double> radii =
+        sizes.draw(target, [&](double r, std::size_t i) { return make_shape(r, i).volume; }, rng);
     double volume = 0.0;
-    while (volume < target) {
-      const double r = a + sigma * std::clamp(gauss(rng), -3.0, 3.0);
-      radii.push_back(r);
-      volume += make_shape(r, radii.size() - 1).volume;
-    }
+    for (std::size_t i = 0; i < radii.size(); ++i) volume += make_shape(radii[i], i).volume;
     const double k = std::cbrt(target / volume);  // exact fraction: scale every radius alike
     for (std::size_t i = 0; i < radii.size(); ++i) store.add(make_shape(k * radii[i], i), density, {});
     const bodies::PackingResult packed = bodies::pack(store, domain, gap, rng);
     if (p.text("motion") == "affine") start_affine(store, domain, p);
-    what << store.size() << " bodies packed to phi = " << p.real("volume_fraction") << " (radii scaled by " << k
+    what << store.size() << " bodies packed to phi = " << p.real("volume_fraction") << " (" << sizes.describe()
+         << ", scaled by " << k
          << ", smallest gap " << packed.smallest_gap << ", " << packed.iterations << " FIRE steps)";
   }
   for (auto& f : store.force_external) f = body_force;

@@ -37,7 +37,20 @@
 # a fifth off the coupled step on an AMD EPYC, and in the 48^3 box at 30 /s
 # to strain 3 eta_r, mu, Z and f within 1.1 combined errors of the double
 # lattice over two packings (bench/README.md, "Single precision").
-# Test: tests/regression/test_scenarios.cpp (a few steps).
+# One point, this file at 30 /s to strain 5, takes 47 minutes on 2 cores of
+# an AMD EPYC (Zen 3): eta_r = 91.9 +- 3.1, mu = 0.647 +- 0.006, Z = 3.51
+# +- 0.03 at sigma_tilde = 8.4 (bench/runs/paper_30s_strain5/).
+# Variants (oobleck run FILE --variant NAME, tools/sweep --set variant=...):
+#   lattice      as written
+#   stokes_drag  no lattice: each sphere feels its isolated Stokes drag and
+#                torque against the imposed shear flow, besides lubrication
+#                and contacts (the cheaper medium of the paper's comparison)
+#   coulomb      friction at every loaded contact, no critical load
+#   explicit     contacts and lubrication stepped explicitly, the sub-steps
+#                short enough for the stiffest law (40 to 80 per fluid step):
+#                the reference the implicit default was checked against
+#   double       the populations in double precision
+# Test: tests/regression/test_scenarios.cpp (a few steps of each variant).
 name: paper_base
 units:
   dx: 1 um
@@ -69,3 +82,9 @@ modules:
   critical_load: {force: 1.0e-10 N}
   friction_luding: {mu: 0.5, stiffness: 0.25 N/m}
   observers: {every: 100, discard_strain: 1}
+variants:  # oobleck run FILE --variant NAME; tools/sweep --set variant=NAME,NAME
+  lattice: {}  # the file as written
+  stokes_drag: {modules: {fluid_lbm: null, coupling_nt: null, coupling_stokes_drag: {}}}
+  coulomb: {modules: {critical_load: null, coulomb: {}}}
+  explicit: {contacts: {integration: explicit}, modules: {lubrication: {integration: explicit}}}
+  double: {modules: {fluid_lbm: {precision: double}}}

@@ -9,7 +9,12 @@
 # Keys a sweep varies: as in base.yaml (phi, mu_m, the physical shear rate
 # 1 .. 1000 /s, Stokes-rescaled to at most run.max_steps, or F_CL), and
 # the shape: modules.shape_clumps.clump.spheres, .size_spread, .compactness.
-# Test: tests/regression/test_scenarios.cpp (a few steps).
+# Variants (oobleck run FILE --variant NAME, tools/sweep --set variant=...):
+# lattice (as written), stokes_drag (no lattice: each clump feels the Stokes
+# drag and torque of its equivalent sphere against the imposed shear flow),
+# coulomb (no critical load), implicit (the contacts stepped as in base.yaml;
+# not yet compared with the explicit strategy on clumps).
+# Test: tests/regression/test_scenarios.cpp (a few steps of each variant).
 name: paper_cornstarch
 units:
   dx: 1 um
@@ -42,3 +47,8 @@ modules:
   critical_load: {force: 1.0e-10 N}
   friction_luding: {mu: 0.5, stiffness: 0.25 N/m}
   observers: {every: 100, discard_strain: 1}
+variants:  # oobleck run FILE --variant NAME; tools/sweep --set variant=NAME,NAME
+  lattice: {}  # the file as written
+  stokes_drag: {modules: {fluid_lbm: null, coupling_nt: null, coupling_stokes_drag: {}}}
+  coulomb: {modules: {critical_load: null, coulomb: {}}}
+  implicit: {contacts: {integration: implicit}}

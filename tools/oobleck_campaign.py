@@ -20,7 +20,6 @@ so that the committed results are the campaign's state: a run whose
 committed summary says it completed is not run again, on any machine.
 """
 import itertools
-import json
 import os
 import shutil
 import signal
@@ -29,7 +28,8 @@ import time
 
 import yaml
 
-from oobleck_runs import ROOT, check_all, command, read_summary, refuse, run_name, summary_row, write_table
+from oobleck_runs import (ROOT, check_all, command, read_summary, read_summary_file, refuse, run_name, summary_row,
+                          write_table)
 
 KEYS = {"description", "scenario", "variant", "set", "fixed", "threads", "results"}
 
@@ -125,13 +125,6 @@ class Campaign:
         if rows:
             write_table(rows, path)
         return path
-
-
-def read_summary_file(path):
-    if not os.path.exists(path):
-        return None
-    with open(path) as f:
-        return json.load(f)
 
 
 def probe(oobleck, scenario, point, fixed, threads, seconds, directory):

@@ -59,12 +59,16 @@ def parse_axes(items, tool="oobleck_runs"):
     return axes
 
 
-def read_summary(directory):
-    path = os.path.join(directory, "summary.json")
+def read_summary_file(path):
+    """A summary.json as a dict, or None when the file does not exist."""
     if not os.path.exists(path):
         return None
     with open(path) as f:
         return json.load(f)
+
+
+def read_summary(directory):
+    return read_summary_file(os.path.join(directory, "summary.json"))
 
 
 def summary_row(point, summary):

@@ -234,10 +234,9 @@ void ShapeClumps::configure(const ConfigNode& own, Simulation& sim) {
                         " and smallest radius " + std::to_string(smallest) +
                         " leaves no packing: bodies grown by half the gap would fill more than " +
                         std::to_string(kDensestPacking) + " of the box. Give a gap of a few hundredths of the radius.");
-    const std::vector<double> radii =
-        sizes.draw(target, [&](double r, std::size_t i) { return make_shape(r, i).volume; }, rng);
     double volume = 0.0;
-    for (std::size_t i = 0; i < radii.size(); ++i) volume += make_shape(radii[i], i).volume;
+    const std::vector<double> radii =
+        sizes.draw(target, [&](double r, std::size_t i) { return make_shape(r, i).volume; }, rng, volume);
     const double k = std::cbrt(target / volume);  // exact fraction: scale every radius alike
     for (std::size_t i = 0; i < radii.size(); ++i) store.add(make_shape(k * radii[i], i), density, {});
     const bodies::PackingResult packed = bodies::pack(store, domain, gap, rng);

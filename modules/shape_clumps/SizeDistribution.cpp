@@ -45,9 +45,9 @@ SizeDistribution SizeDistribution::from_config(const ConfigNode& own, const Conf
 }
 
 std::vector<double> SizeDistribution::draw(double target, const std::function<double(double, std::size_t)>& volume,
-                                           std::mt19937_64& rng) const {
+                                           std::mt19937_64& rng, double& drawn) const {
   std::vector<double> radii;
-  double drawn = 0.0;
+  drawn = 0.0;
   if (kind_ == Kind::bidisperse) {
     double large = 0.0;  // volume drawn in large bodies
     while (drawn < target) {

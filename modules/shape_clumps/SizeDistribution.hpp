@@ -29,9 +29,9 @@ class SizeDistribution {
   static SizeDistribution from_config(const ConfigNode& own, const ConfigNode& packing);
 
   /// Radii of bodies whose volumes, volume(radius, index), sum to at least
-  /// `target`, the last one taking the sum past it.
+  /// `target`, the last one taking the sum past it; `drawn` receives that sum.
   std::vector<double> draw(double target, const std::function<double(double, std::size_t)>& volume,
-                           std::mt19937_64& rng) const;
+                           std::mt19937_64& rng, double& drawn) const;
 
   /// Smallest radius the distribution can draw.
   double smallest() const;

@@ -15,18 +15,6 @@ using Vectors = std::span<const Eigen::Vector3d>;
 /// result does not depend on the thread count.
 constexpr std::ptrdiff_t kBlock = 64;
 
-Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d m;
-  m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return m;
-}
-
-/// C_p = c_t I + (c_n - c_t) n n^T.
-Eigen::Matrix3d coefficient_matrix(const ImplicitNetwork::Link& l) {
-  return l.tangential_coefficient * Eigen::Matrix3d::Identity() +
-         (l.normal_coefficient - l.tangential_coefficient) * l.normal * l.normal.transpose();
-}
-
 /// Sum of per-block partial sums, in block order (the same on every thread
 /// and for every thread count).
 double ordered_sum(const std::vector<double>& partial) {
@@ -59,12 +47,13 @@ void ImplicitNetwork::pair_forces(Vectors x_linear, Vectors x_angular) {
     const auto i = static_cast<std::size_t>(l.body_i), j = static_cast<std::size_t>(l.body_j);
     const Eigen::Vector3d w =
         x_linear[i] + x_angular[i].cross(l.arm_i) - x_linear[j] - x_angular[j].cross(l.arm_j);
-    pair_force_[static_cast<std::size_t>(k)] =
+    const Eigen::Vector3d f =
         -(l.tangential_coefficient * w + (l.normal_coefficient - l.tangential_coefficient) * l.normal.dot(w) * l.normal);
     const Eigen::Vector3d wi = x_angular[i] - l.normal.dot(x_angular[i]) * l.normal;
     const Eigen::Vector3d wj = x_angular[j] - l.normal.dot(x_angular[j]) * l.normal;
-    pair_torque_i_[static_cast<std::size_t>(k)] = -(l.rotation_ii * wi + l.rotation_ij * wj);
-    pair_torque_j_[static_cast<std::size_t>(k)] = -(l.rotation_ij * wi + l.rotation_jj * wj);
+    pair_force_[static_cast<std::size_t>(k)] = f;
+    pair_torque_i_[static_cast<std::size_t>(k)] = l.arm_i.cross(f) - (l.rotation_ii * wi + l.rotation_ij * wj);
+    pair_torque_j_[static_cast<std::size_t>(k)] = -l.arm_j.cross(f) - (l.rotation_ij * wi + l.rotation_jj * wj);
   }
 }
 
@@ -90,20 +79,19 @@ void ImplicitNetwork::apply(const bodies::Bodies& b, const ContactStore& store, 
              e < store.sphere_offset[static_cast<std::size_t>(s) + 1]; ++e) {
           const int entry = store.sphere_pairs[static_cast<std::size_t>(e)];
           const auto p = static_cast<std::size_t>(entry >> 1);
-          const Eigen::Vector3d& f = pair_force_[p];
           if ((entry & 1) == 0) {
-            force += f;
-            torque += links_[p].arm_i.cross(f) + pair_torque_i_[p];
+            force += pair_force_[p];
+            torque += pair_torque_i_[p];
           } else {
-            force -= f;
-            torque += pair_torque_j_[p] - links_[p].arm_j.cross(f);
+            force -= pair_force_[p];
+            torque += pair_torque_j_[p];
           }
         }
       y_linear_[bb] = b.mass[bb] * x_linear[bb] - dt * force;
       y_angular_[bb] = inertia_[bb] * x_angular[bb] - dt * torque;
       xy += x_linear[bb].dot(y_linear_[bb]) + x_angular[bb].dot(y_angular_[bb]);
     }
-    partial_[static_cast<std::size_t>(block)] = xy;
+    product_partial_[static_cast<std::size_t>(block)] = xy;
   }
 }
 
@@ -119,19 +107,29 @@ void ImplicitNetwork::factor_blocks(const bodies::Bodies& b, const ContactStore&
       block_angular_[bb].setIdentity();
       continue;
     }
-    Eigen::Matrix3d linear = b.mass[bb] * Eigen::Matrix3d::Identity(), angular = inertia_[bb];
+    // With C = c_t I + (c_n - c_t) n n^T and A = [a]_x: A^T A = |a|^2 I - a a^T
+    // and A^T n = -(a x n), so A^T C A = c_t (|a|^2 I - a a^T) + (c_n - c_t) m m^T, m = a x n.
+    double isotropic_linear = 0.0, isotropic_angular = 0.0;
+    Eigen::Matrix3d linear = Eigen::Matrix3d::Zero(), angular = Eigen::Matrix3d::Zero();
     for (int s = b.first_sphere[bb]; s < b.first_sphere[bb] + b.number_of_spheres[bb]; ++s)
       for (int e = store.sphere_offset[static_cast<std::size_t>(s)];
            e < store.sphere_offset[static_cast<std::size_t>(s) + 1]; ++e) {
         const int entry = store.sphere_pairs[static_cast<std::size_t>(e)];
         const Link& l = links_[static_cast<std::size_t>(entry >> 1)];
-        const Eigen::Matrix3d C = coefficient_matrix(l);
         const bool as_i = (entry & 1) == 0;
-        const Eigen::Matrix3d A = cross_matrix(as_i ? l.arm_i : l.arm_j);
-        const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - l.normal * l.normal.transpose();
-        linear += dt * C;
-        angular += dt * (A.transpose() * C * A + (as_i ? l.rotation_ii : l.rotation_jj) * P);
+        const Eigen::Vector3d& a = as_i ? l.arm_i : l.arm_j;
+        const Eigen::Vector3d m = a.cross(l.normal);
+        const double ct = l.tangential_coefficient, excess = l.normal_coefficient - ct;
+        const double r = as_i ? l.rotation_ii : l.rotation_jj;
+        isotropic_linear += ct;
+        isotropic_angular += ct * a.squaredNorm() + r;
+        linear.noalias() += excess * l.normal * l.normal.transpose();
+        angular.noalias() += excess * m * m.transpose() - ct * a * a.transpose() - r * l.normal * l.normal.transpose();
       }
+    linear = dt * linear;
+    linear.diagonal().array() += b.mass[bb] + dt * isotropic_linear;
+    angular = inertia_[bb] + dt * angular;
+    angular.diagonal().array() += dt * isotropic_angular;
     block_linear_[bb] = linear.inverse();
     block_angular_[bb] = angular.inverse();
   }
@@ -143,11 +141,14 @@ ImplicitNetwork::Result ImplicitNetwork::solve(const bodies::Bodies& b, const Co
   const auto n = static_cast<std::ptrdiff_t>(b.size());
   const std::ptrdiff_t blocks = (n + kBlock - 1) / kBlock;
   partial_.resize(static_cast<std::size_t>(blocks));
+  product_partial_.resize(static_cast<std::size_t>(blocks));
   const bool warm = guess != 0.0;
   Result result;
   // One team for the whole solve: every loop is shared out in it, the
   // scalars (alpha, beta, the residual) are summed from per-block parts in
-  // block order by every thread alike, and a barrier ends each loop.
+  // block order by every thread alike, and a barrier ends each loop. The
+  // products' parts (p . A p) have an array of their own, so that each
+  // array is read by all before a later loop, behind a barrier, writes it.
 #pragma omp parallel
   {
     factor_blocks(b, store, dt);
@@ -193,9 +194,8 @@ ImplicitNetwork::Result ImplicitNetwork::solve(const bodies::Bodies& b, const Co
     bool converged = warm ? !(rz > goal) : !(rz > 0.0);
     while (!converged && iterations < max_iterations) {
       ++iterations;
-      apply(b, store, dt, p_linear_, p_angular_);  // its first loop's barrier: rz read by all before partial_ changes
-      const double alpha = rz / ordered_sum(partial_);
-#pragma omp barrier  // alpha read by all before partial_ changes
+      apply(b, store, dt, p_linear_, p_angular_);
+      const double alpha = rz / ordered_sum(product_partial_);
 #pragma omp for schedule(static)
       for (std::ptrdiff_t block = 0; block < blocks; ++block) {
         double next = 0.0;

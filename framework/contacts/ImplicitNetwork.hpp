@@ -95,7 +95,8 @@ class ImplicitNetwork {
   std::span<const Eigen::Matrix3d> world_inertia() const { return inertia_; }
 
  private:
-  /// Pair forces -C_p J_p x of a trial velocity change x, and the rotation torques.
+  /// Pair forces f = -C_p J_p x of a trial velocity change x, and the torques
+  /// a_i x f and -a_j x f with the rotation torques on i and j.
   void pair_forces(std::span<const Eigen::Vector3d> x_linear, std::span<const Eigen::Vector3d> x_angular);
   /// y = (M + dt J^T C J) x, from the pair forces of x.
   void apply(const bodies::Bodies& bodies, const ContactStore& store, double dt,
@@ -108,7 +109,7 @@ class ImplicitNetwork {
   std::vector<Eigen::Matrix3d> inertia_, block_linear_, block_angular_;  // per body
   std::vector<Eigen::Vector3d> dv_linear_, dv_angular_, r_linear_, r_angular_, z_linear_, z_angular_,
       p_linear_, p_angular_, y_linear_, y_angular_;
-  std::vector<double> partial_;  // per block of bodies, for the dot products
+  std::vector<double> partial_, product_partial_;  // per block of bodies: r . z and p . A p
 
 };
 

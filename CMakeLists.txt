@@ -58,6 +58,7 @@ endif()
 
 add_subdirectory(framework)
 add_subdirectory(modules)
+add_subdirectory(boundaries)
 add_subdirectory(plugins)
 add_subdirectory(bench)
 add_subdirectory(framework/app)

@@ -11,7 +11,7 @@
 #include "bench/Median.hpp"
 #include "bench/MemoryBandwidth.hpp"
 #include "framework/core/Domain.hpp"
-#include "framework/fluid/Boundaries.hpp"
+#include "framework/fluid/HaloFill.hpp"
 #include "framework/fluid/Fields.hpp"
 #include "framework/fluid/Precision.hpp"
 #include "framework/fluid/StreamCollide.hpp"
@@ -23,7 +23,7 @@ namespace {
 class FluidCase {
  public:
   FluidCase(int n, const FluidBenchOptions& o)
-      : domain_({n, n, n}, {Boundary::periodic, Boundary::periodic, Boundary::periodic}, 0.0),
+      : domain_({n, n, n}, {"periodic", "periodic", "periodic"}, 0.0),
         lattice_(
             o.stencil == "D3Q27" ? fluid::StencilTable::of<fluid::D3Q27>() : fluid::StencilTable::of<fluid::D3Q19>(),
             domain_.cells(), fluid::FluidModel{kTau, Eigen::Vector3d::Zero()}, fluid::precision_named(o.precision)),

@@ -30,7 +30,7 @@ add_custom_target(oobleck_layering
 
 oobleck_layer(core
   SOURCES
-    core/AtomicFile.cpp core/BlockAverage.cpp core/ConfigNode.cpp core/Dimension.cpp core/Domain.cpp core/Memory.cpp
+    core/AtomicFile.cpp core/BlockAverage.cpp core/BoundaryType.cpp core/ConfigNode.cpp core/Dimension.cpp core/Domain.cpp core/Memory.cpp
     core/Plugins.cpp core/Progress.cpp core/Quantity.cpp core/Registry.cpp core/Scenario.cpp core/Schema.cpp
     core/StateArchive.cpp core/Timeseries.cpp core/Units.cpp
   LAYERS Eigen3::Eigen yaml-cpp
@@ -45,7 +45,7 @@ oobleck_layer(bodies
           bodies/Snapshots.cpp
   LAYERS oobleck_core)
 oobleck_layer(fluid
-  SOURCES fluid/Boundaries.cpp fluid/Fields.cpp fluid/Lattice.cpp fluid/SolidCoverage.cpp fluid/StoreChoice.cpp
+  SOURCES fluid/Fields.cpp fluid/HaloFill.cpp fluid/HaloRule.cpp fluid/Lattice.cpp fluid/SolidCoverage.cpp fluid/StoreChoice.cpp
           fluid/StreamCollide.cpp fluid/VelocitySamples.cpp
   LAYERS oobleck_core)
 oobleck_layer(contacts

@@ -10,6 +10,7 @@ add_executable(oobleck_tests
   support/TestSupport.cpp
   unit/test_block_average.cpp
   unit/test_bodies.cpp
+  unit/test_boundaries.cpp
   unit/test_body_file.cpp
   unit/test_config.cpp
   unit/test_contact_store.cpp
@@ -44,7 +45,7 @@ add_executable(oobleck_tests
   regression/test_restart.cpp
   regression/test_hostile_input.cpp
 )
-target_link_libraries(oobleck_tests PRIVATE oobleck_framework oobleck_modules Catch2::Catch2 ${HDF5_C_LIBRARIES})
+target_link_libraries(oobleck_tests PRIVATE oobleck_framework oobleck_modules oobleck_boundaries Catch2::Catch2 ${HDF5_C_LIBRARIES})
 target_include_directories(oobleck_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(oobleck_tests PRIVATE
   OOBLECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

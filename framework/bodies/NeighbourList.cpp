@@ -40,8 +40,8 @@ bool NeighbourList::needs_rebuild(const Bodies& bodies, const Domain& domain, do
                                 std::max(0.0, bodies.radius[s] - built_radius_[s]));
   }
   double drift = 0.0;
-  if (domain.boundary(1) == Boundary::lees_edwards) {
-    drift = std::abs(domain.lees_edwards_offset(time) - built_offset_);
+  if (domain.face(1).sliding()) {
+    drift = std::abs(domain.image_shift(time) - built_offset_);
     drift = std::min(drift, domain.length().x() - drift);
   }
   return 2.0 * worst + drift > skin_;
@@ -58,7 +58,7 @@ void NeighbourList::build(const Bodies& bodies, const Domain& domain, double tim
   pairs_.clear();
   built_at_ = bodies.sphere_position;
   built_radius_ = bodies.radius;
-  built_offset_ = domain.boundary(1) == Boundary::lees_edwards ? domain.lees_edwards_offset(time) : 0.0;
+  built_offset_ = domain.image_shift(time);
   const std::size_t n = bodies.sphere_count();
   if (n < 2) return;
 
@@ -90,8 +90,8 @@ void NeighbourList::build(const Bodies& bodies, const Domain& domain, double tim
     next_[s] = head_[static_cast<std::size_t>(c)];
     head_[static_cast<std::size_t>(c)] = static_cast<int>(s);
   }
-  const bool sheared = domain.boundary(1) == Boundary::lees_edwards;
-  const double offset_cells = sheared ? domain.lees_edwards_offset(time) / size.x() : 0.0;
+  const bool sheared = domain.face(1).sliding();
+  const double offset_cells = domain.image_shift(time) / size.x();
   auto wrap_index = [](int i, int m) { return ((i % m) + m) % m; };
 
   for (std::size_t s = 0; s < n; ++s) {
@@ -100,8 +100,8 @@ void NeighbourList::build(const Bodies& bodies, const Domain& domain, double tim
       for (int dy = -1; dy <= 1; ++dy) {
         const int y = cy + dy;
         const bool across = y < 0 || y >= cells[1];
-        if (across && domain.boundary(1) == Boundary::walls) continue;
-        // Across a Lees-Edwards plane the neighbour row is shifted in x.
+        if (across && !domain.face(1).periodic()) continue;
+        // Across sliding y faces the neighbour row is shifted in x.
         int shift = 0, extra = 0;
         if (across && sheared) {
           const double cells_shifted = (y >= cells[1] ? -1.0 : 1.0) * offset_cells;
@@ -109,8 +109,8 @@ void NeighbourList::build(const Bodies& bodies, const Domain& domain, double tim
           extra = 1;
         }
         for (int dx = -1; dx <= 1 + extra; ++dx) {
-          if (domain.boundary(2) == Boundary::walls && (cz + dz < 0 || cz + dz >= cells[2])) continue;
-          if (domain.boundary(0) == Boundary::walls && (cx + dx + shift < 0 || cx + dx + shift >= cells[0])) continue;
+          if (!domain.face(2).periodic() && (cz + dz < 0 || cz + dz >= cells[2])) continue;
+          if (!domain.face(0).periodic() && (cx + dx + shift < 0 || cx + dx + shift >= cells[0])) continue;
           const int c =
               flat(wrap_index(cx + dx + shift, cells[0]), wrap_index(y, cells[1]), wrap_index(cz + dz, cells[2]));
           for (int t = head_[static_cast<std::size_t>(c)]; t >= 0; t = next_[static_cast<std::size_t>(t)]) {

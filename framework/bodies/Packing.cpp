@@ -35,7 +35,7 @@ double overlap_loads(Bodies& b, const NeighbourList& list, const Domain& domain,
   // Walls: a sphere keeps gap / 2 from a wall face, as from the mirror image of itself.
   const Eigen::Vector3d L = domain.length();
   for (int a = 0; a < 3; ++a) {
-    if (domain.boundary(a) != Boundary::walls) continue;
+    if (domain.face(a).periodic()) continue;
     for (std::size_t s = 0; s < b.sphere_count(); ++s) {
       const auto bs = static_cast<std::size_t>(b.body[s]);
       const double x = b.sphere_position[s][a], r = b.radius[s] + 0.5 * gap;

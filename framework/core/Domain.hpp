@@ -6,18 +6,19 @@
 // realised either by walls at y = 0 and y = L_y moving at -+ shear_rate L_y / 2,
 // or by Lees-Edwards planes: the periodic image above moves at
 // U = shear_rate L_y and is displaced by offset(t) = offset_0 + U t (mod L_x)
-// (Lees & Edwards 1972).
+// (Lees & Edwards 1972). What each pair of faces does is a registered
+// BoundaryType (periodic, walls, lees_edwards; boundaries/).
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <string>
 
+#include "framework/core/BoundaryType.hpp"
+
 namespace oobleck {
 
 class ConfigNode;
 class Schema;
-
-enum class Boundary { periodic, walls, lees_edwards };
 
 class Domain {
  public:
@@ -26,10 +27,13 @@ class Domain {
   /// for combinations the schema cannot refuse (Lees-Edwards off the y axis, ...).
   static Domain from_config(const ConfigNode& node);
 
-  Domain(std::array<int, 3> cells, std::array<Boundary, 3> boundaries, double shear_rate, double offset0 = 0.0);
+  /// `boundaries`: registered BoundaryType names per axis (std::invalid_argument if one is not).
+  Domain(std::array<int, 3> cells, const std::array<std::string, 3>& boundaries, double shear_rate,
+         double offset0 = 0.0);
 
   const std::array<int, 3>& cells() const { return cells_; }
-  Boundary boundary(int axis) const { return boundaries_[static_cast<std::size_t>(axis)]; }
+  /// What the faces normal to `axis` do.
+  const BoundaryType& face(int axis) const { return *faces_[static_cast<std::size_t>(axis)]; }
   Eigen::Vector3d length() const { return {double(cells_[0]), double(cells_[1]), double(cells_[2])}; }
   double volume() const { return length().prod(); }
 
@@ -37,20 +41,20 @@ class Domain {
   bool sheared() const { return shear_rate_ != 0.0; }
   /// Imposed streamwise velocity at height y.
   double shear_velocity(double y) const { return shear_rate_ * (y - 0.5 * cells_[1]); }
-  /// Velocity of the wall on the low (side 0) or high (side 1) face of `axis`.
-  Eigen::Vector3d wall_velocity(int axis, int side) const;
-  /// Velocity of the image above the Lees-Edwards plane relative to the box.
-  double lees_edwards_velocity() const { return shear_rate_ * cells_[1]; }
-  /// x displacement of the image above at lattice time t, in [0, L_x).
-  double lees_edwards_offset(double time) const;
+  /// Velocity of the low (side 0) or high (side 1) face of `axis`.
+  Eigen::Vector3d face_velocity(int axis, int side) const { return face(axis).face_velocity(*this, axis, side); }
+  /// x velocity U of the image above the y faces relative to the box (0 unless they slide).
+  double image_velocity() const { return face(1).sliding() ? shear_rate_ * cells_[1] : 0.0; }
+  /// x displacement of the image above the y faces at lattice time t, in [0, L_x) (0 unless they slide).
+  double image_shift(double time) const;
   /// Puts a point that left the box back into it through its periodic faces.
-  /// Through a Lees-Edwards plane (top, y >= L_y) it reappears at y - L_y,
+  /// Through sliding y faces (top, y >= L_y) it reappears at y - L_y,
   /// x - offset(t), and `velocity` drops by U e_x (the reverse through the
   /// bottom): the velocity relative to the imposed shear is continuous.
   void wrap(Eigen::Vector3d& position, Eigen::Vector3d& velocity, double time) const;
   /// Nearest-image separation b - a. `image_velocity` receives what must be
-  /// added to b's velocity for the image used (+-U e_x across a
-  /// Lees-Edwards plane, else zero).
+  /// added to b's velocity for the image used (+-U e_x across sliding y
+  /// faces, else zero).
   Eigen::Vector3d separation(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double time,
                              Eigen::Vector3d* image_velocity = nullptr) const;
 
@@ -61,11 +65,9 @@ class Domain {
 
  private:
   std::array<int, 3> cells_;
-  std::array<Boundary, 3> boundaries_;
+  std::array<const BoundaryType*, 3> faces_;
   double shear_rate_;
   double offset0_;
 };
-
-const char* boundary_name(Boundary b);
 
 }  // namespace oobleck

@@ -76,8 +76,7 @@ void CouplingNT::configure(const ConfigNode& own, Simulation& sim) {
   fluid::Lattice& lat = sim.lattice();
   const Domain& domain = sim.domain();
   fluid::SolidCoverage& coverage =
-      lat.enable_solid(operator_, {domain.boundary(0) != Boundary::walls, domain.boundary(1) != Boundary::walls,
-                                   domain.boundary(2) != Boundary::walls});
+      lat.enable_solid(operator_, {domain.face(0).periodic(), domain.face(1).periodic(), domain.face(2).periodic()});
   coverage.resize_solids(b.size(), threads);
   map_bodies(sim, true);  // the state at t = 0, before the first collision
   // The fluid in a covered cell starts moving with the solid there (as in
@@ -106,7 +105,7 @@ void CouplingNT::check_box(const ConfigNode& own, const Simulation& sim) const {
   for (double e : extent_) widest = std::max(widest, e);
   const double need = 2.0 * (widest + 0.5 + remap_distance_);
   for (int axis = 0; axis < 3; ++axis) {
-    if (domain.boundary(axis) == Boundary::walls || domain.length()[axis] > need) continue;
+    if (!domain.face(axis).periodic() || domain.length()[axis] > need) continue;
     std::ostringstream m;
     m << "a body reaches " << widest << " cells from its centre; along "
       << "xyz"[axis] << " the periodic box of " << domain.length()[axis]
@@ -122,15 +121,6 @@ void CouplingNT::run(Phase phase, Simulation& sim) {
   else
     hand_out_forces(sim);
 }
-
-namespace {
-
-/// Lees-Edwards offset at lattice time t (0 without Lees-Edwards faces).
-double offset_at(const Domain& domain, double t) {
-  return domain.boundary(1) == Boundary::lees_edwards ? domain.lees_edwards_offset(t) : 0.0;
-}
-
-}  // namespace
 
 std::array<Eigen::Vector3d, 3> CouplingNT::image_shifts(const Domain& domain, double offset) {
   std::array<Eigen::Vector3d, 3> shift;
@@ -159,7 +149,7 @@ void CouplingNT::map_body(const Simulation& sim, std::size_t body, int me, bool 
   const Domain& domain = sim.domain();
   const fluid::Lattice& lat = sim.lattice();
   const int nx = lat.cells()[0], ny = lat.cells()[1], nz = lat.cells()[2];
-  const bool periodic_y = domain.boundary(1) != Boundary::walls;
+  const bool periodic_y = domain.face(1).periodic();
   Mapping& m = mapping_[body];
   const auto shifts = image_shifts(domain, m.offset);
   const Eigen::Matrix3d rotation = m.orientation.toRotationMatrix();
@@ -193,12 +183,12 @@ void CouplingNT::map_body(const Simulation& sim, std::size_t body, int me, bool 
     const double* eps_at = eps_box.data();
     for (int z = z0; z <= z1; ++z) {
       const int wz = ((z % nz) + nz) % nz;
-      const bool outside_z = domain.boundary(2) == Boundary::walls && (z < 0 || z >= nz);
+      const bool outside_z = !domain.face(2).periodic() && (z < 0 || z >= nz);
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
           const double eps = *eps_at++;
           if (eps <= 0.0 || outside_z) continue;
-          if (domain.boundary(0) == Boundary::walls && (x < 0 || x >= nx)) continue;
+          if (!domain.face(0).periodic() && (x < 0 || x >= nx)) continue;
           const auto weight =
               static_cast<float>(weighting_b2_ ? eps * (tau_ - 0.5) / ((1.0 - eps) + (tau_ - 0.5)) : eps);
           if (weight == 0.0f) continue;
@@ -214,8 +204,8 @@ void CouplingNT::set_motions(Simulation& sim) {
   const bodies::Bodies& b = sim.bodies();
   const Domain& domain = sim.domain();
   fluid::SolidCoverage& coverage = *sim.lattice().solid();
-  if (domain.boundary(1) == Boundary::lees_edwards)
-    coverage.set_lees_edwards(domain.lees_edwards_offset(sim.clock().time()), domain.lees_edwards_velocity());
+  if (domain.face(1).sliding())
+    coverage.set_lees_edwards(domain.image_shift(sim.clock().time()), domain.image_velocity());
   for (std::size_t body = 0; body < b.size(); ++body) {
     fluid::RigidMotion& m = coverage.motion(body);
     for (int a = 0; a < 3; ++a) {
@@ -228,7 +218,7 @@ void CouplingNT::set_motions(Simulation& sim) {
 
 void CouplingNT::remap(Simulation& sim, bool at_present_pose) {
   const bodies::Bodies& b = sim.bodies();
-  const double offset = offset_at(sim.domain(), sim.clock().time());
+  const double offset = sim.domain().image_shift(sim.clock().time());
   fluid::SolidCoverage& coverage = *sim.lattice().solid();
   const bool all = std::all_of(remapped_.begin(), remapped_.end(), [](Remap r) { return r == Remap::whole; });
   // The covers each body gets depend only on the state: the schedule may balance freely.
@@ -288,7 +278,7 @@ void CouplingNT::map_bodies(Simulation& sim, bool all) {
     remap(sim, false);
     restored_ = false;
   }
-  const double offset = offset_at(sim.domain(), sim.clock().time());
+  const double offset = sim.domain().image_shift(sim.clock().time());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(b.size()); ++bi)
     remapped_[static_cast<std::size_t>(bi)] =

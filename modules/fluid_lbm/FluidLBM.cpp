@@ -61,7 +61,7 @@ void FluidLBM::configure(const ConfigNode& own, Simulation& sim) {
   const ConfigNode init = own.block("initial");
   const InitialFlowSpec spec{init.text("flow"), init.vector3("velocity"), init.real("amplitude")};
   if (spec.flow == "taylor_green") {
-    if (domain.boundary(0) != Boundary::periodic || domain.boundary(1) != Boundary::periodic)
+    if (domain.face(0).name() != "periodic" || domain.face(1).name() != "periodic")
       init.fail("flow", "= 'taylor_green' needs periodic x and y faces (domain.boundary).");
     if (spec.amplitude == 0.0) init.fail("amplitude", "must be non-zero for a Taylor-Green vortex.");
   }
@@ -92,7 +92,7 @@ void FluidLBM::configure(const ConfigNode& own, Simulation& sim) {
   if (force > 0.0) {
     double gap = 0.0;
     for (int a = 0; a < 3; ++a)
-      if (domain.boundary(a) == Boundary::walls)
+      if (!domain.face(a).periodic())
         gap = gap == 0.0 ? domain.cells()[static_cast<std::size_t>(a)]
                          : std::min(gap, double(domain.cells()[static_cast<std::size_t>(a)]));
     speed += gap > 0.0 ? force * gap * gap / (8.0 * sim.units().viscosity_lattice())
@@ -109,8 +109,8 @@ void FluidLBM::configure(const ConfigNode& own, Simulation& sim) {
   if (force > 0.0) c << ", Guo forcing F = (" << model.body_force.transpose() << ")";
   collide_text_ = c.str();
   std::ostringstream b;
-  b << "swap buffers, fill halos: x " << boundary_name(domain.boundary(0)) << ", y "
-    << boundary_name(domain.boundary(1)) << ", z " << boundary_name(domain.boundary(2));
+  b << "swap buffers, fill halos: x " << domain.face(0).name() << ", y " << domain.face(1).name() << ", z "
+    << domain.face(2).name();
   stream_text_ = b.str();
 }
 

@@ -10,7 +10,7 @@
 #include <optional>
 
 #include "framework/core/Module.hpp"
-#include "framework/fluid/Boundaries.hpp"
+#include "framework/fluid/HaloFill.hpp"
 #include "framework/fluid/Collision.hpp"
 
 namespace oobleck {

@@ -12,7 +12,7 @@
 
 #include <cmath>
 
-#include "framework/fluid/Boundaries.hpp"
+#include "framework/fluid/HaloFill.hpp"
 #include "tests/support/TestSupport.hpp"
 
 using namespace oobleck;
@@ -84,7 +84,7 @@ TEST_CASE("Lees-Edwards shear develops the imposed linear profile through the pl
   INFO("steady after " << steps << " steps; slope " << slope(u, 0, 32));
   CHECK(slope(u, 0, 32) == Approx(rate).epsilon(1e-4));
   // The jump across the plane is the plane velocity: u(0) + U - u(L-1) = rate (one cell).
-  CHECK(u[0] + run.simulation().domain().lees_edwards_velocity() - u[31] == Approx(rate).epsilon(1e-4));
+  CHECK(u[0] + run.simulation().domain().image_velocity() - u[31] == Approx(rate).epsilon(1e-4));
   // The observed suspension stress of pure fluid is the Newtonian eta shear_rate: eta_r = 1.
   const Timeseries& ts = run.simulation().timeseries();
   const double eta = run.simulation().units().viscosity_lattice();

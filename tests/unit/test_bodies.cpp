@@ -12,7 +12,7 @@
 using namespace oobleck;
 
 namespace {
-const std::array<Boundary, 3> kSheared{Boundary::periodic, Boundary::lees_edwards, Boundary::periodic};
+const std::array<std::string, 3> kSheared{"periodic", "lees_edwards", "periodic"};
 }
 
 TEST_CASE("crossing a Lees-Edwards plane shifts x and u_x and keeps the peculiar velocity", "[bodies]") {
@@ -52,10 +52,10 @@ TEST_CASE("the neighbour list finds exactly the brute-force pairs", "[bodies]") 
   // Boxes of many cells, and thin ones of one or two cells along an axis
   // (where the cell scan meets a cell more than once).
   for (const std::array<int, 3> box : {std::array<int, 3>{40, 36, 30}, {40, 6, 30}, {7, 36, 30}, {40, 36, 10}})
-    for (const auto boundaries :
-         {std::array<Boundary, 3>{Boundary::periodic, Boundary::periodic, Boundary::periodic}, kSheared,
-          std::array<Boundary, 3>{Boundary::periodic, Boundary::walls, Boundary::periodic}}) {
-      const Domain d(box, boundaries, boundaries[1] == Boundary::lees_edwards ? 0.003 : 0.0, 7.3);
+    for (const auto& boundaries :
+         {std::array<std::string, 3>{"periodic", "periodic", "periodic"}, kSheared,
+          std::array<std::string, 3>{"periodic", "walls", "periodic"}}) {
+      const Domain d(box, boundaries, boundaries[1] == "lees_edwards" ? 0.003 : 0.0, 7.3);
       bodies::Bodies b;
       for (int i = 0; i < 300; ++i) {
         bodies::BodyState s;
@@ -73,7 +73,7 @@ TEST_CASE("the neighbour list finds exactly the brute-force pairs", "[bodies]") 
                 d.separation(b.sphere_position[i], b.sphere_position[j], t).norm() - b.radius[i] - b.radius[j];
             if (gap < 1.0) expected.emplace(i, j);
           }
-        INFO("box " << box[0] << " x " << box[1] << " x " << box[2] << ", boundary y " << boundary_name(boundaries[1])
+        INFO("box " << box[0] << " x " << box[1] << " x " << box[2] << ", boundary y " << boundaries[1]
                     << ", t = " << t);
         CHECK(found == expected);
         CHECK(list.pairs().size() == found.size());  // no duplicates

@@ -73,6 +73,12 @@ TEST_CASE("bad input exits 2 with a message naming the key, value and what is al
        "domain:\n  cells: [4, 4, 4]\n  boundary: {x: walls, y: lees_edwards}\nrun: {steps: 2}\nmodules: {fluid_lbm: "
        "{}}\n",
        {"domain.boundary.x", "lees_edwards", "must be periodic"}},
+      {"Lees-Edwards planes normal to x",
+       "domain:\n  cells: [4, 4, 4]\n  boundary: {x: lees_edwards}\nrun: {steps: 2}\nmodules: {fluid_lbm: {}}\n",
+       {"domain.boundary.x", "lees_edwards", "y faces"}},
+      {"a boundary type that is not registered",
+       "domain:\n  cells: [4, 4, 4]\n  boundary: {y: mirror}\nrun: {steps: 2}\nmodules: {fluid_lbm: {}}\n",
+       {"domain.boundary.y = 'mirror'", "Allowed", "lees_edwards", "periodic", "walls"}},
       {"two run lengths",
        "domain: {cells: [4, 4, 4]}\nrun: {steps: 2, time: 5}\nmodules: {fluid_lbm: {}}\n",
        {"run needs exactly one of steps, time or strain (2 given)"}},

@@ -39,7 +39,7 @@ class Recorder final : public Module {
 
 Simulation make_simulation() {
   return Simulation(Units::lattice(1.0),
-                    Domain({2, 2, 2}, {Boundary::periodic, Boundary::periodic, Boundary::periodic}, 0.0));
+                    Domain({2, 2, 2}, {"periodic", "periodic", "periodic"}, 0.0));
 }
 
 }  // namespace

@@ -10,7 +10,13 @@ add_library(oobleck_modules OBJECT
   fluid_lbm/FluidLBM.cpp
   fluid_lbm/InitialFlow.cpp
   lubrication/Lubrication.cpp
+  observers/BodyTotals.cpp
+  observers/ContactNetwork.cpp
+  observers/DragProbe.cpp
+  observers/FluidTotals.cpp
   observers/Observers.cpp
+  observers/PairResistance.cpp
+  observers/StressObserver.cpp
   observers/SuspensionStress.cpp
   repulsion/Repulsion.cpp
   shape_clumps/BodyFile.cpp

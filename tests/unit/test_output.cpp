@@ -216,7 +216,8 @@ namespace {
 /// `oobleck run` of scenario `name` (its YAML) on two threads exits 1 with
 /// each of `fragments` in its message, and leaves no output file.
 void check_fails_saying(const std::string& name, const std::string& yaml, const std::vector<std::string>& fragments) {
-  const auto bad = test::write_file("cli_run/" + name + ".yaml", yaml);
+  // Beside, not inside, the folder the other cli_run case clears: ctest runs them in parallel.
+  const auto bad = test::write_file("cli_run_" + name + ".yaml", yaml);
   const auto dir = test::scratch_dir() / ("cli_run_" + name);
   std::filesystem::remove_all(dir);
   const auto r = test::run_oobleck("run " + bad.string() + " --out " + dir.string() + " --threads 2");

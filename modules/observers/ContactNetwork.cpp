@@ -1,0 +1,89 @@
+// The pair pipeline, when a module fills a pair-law slot:
+//   substeps_mean, substeps_max sub-steps per fluid step since the last observation
+//   solver_iterations           CG iterations per sub-step of the implicit contacts
+//   overlaps                    pair evaluations at a gap <= 0 so far
+//   contacts                    pairs the normal law pushes (gap < d_c)
+//   frictional_contacts         pairs the friction gate holds frictional
+//   frictional_fraction (f)     frictional_contacts / contacts
+//   coordination_number_frictional  Z_f = 2 frictional_contacts / bodies
+//   coordination_number (Z)     2 contacts / bodies (contacts: pairs the normal law pushes)
+//   coordination_number_backbone (Z_backbone)  Z without rattlers (framework/contacts/Coordination.hpp)
+// Each observation restarts the pipeline's per-row counters (contacts.statistics).
+#include <cmath>
+
+#include "framework/contacts/Coordination.hpp"
+#include "framework/sim/Simulation.hpp"
+#include "modules/observers/Observer.hpp"
+
+namespace oobleck {
+namespace {
+
+class ContactNetwork final : public Observer {
+ public:
+  bool wanted(const ConfigNode&, const Simulation& sim) const override { return sim.pair_slots().any(); }
+  void configure(const ConfigNode&, Simulation& sim, std::size_t) override {
+    Timeseries& ts = sim.timeseries();
+    substeps_mean_ =
+        ts.declare("substeps_mean", dim::none, "sub-steps per fluid step, mean since the last observation");
+    substeps_max_ = ts.declare("substeps_max", dim::none, "sub-steps per fluid step, most since the last observation");
+    solver_iterations_ = ts.declare("solver_iterations", dim::none,
+                                    "implicit contacts: conjugate-gradient iterations per sub-step, mean since the "
+                                    "last observation (0 with explicit contacts)");
+    overlaps_ = ts.declare("overlaps", dim::none, "pair evaluations at a gap <= 0 so far");
+    contact_count_ = ts.declare("contacts", dim::none, "pairs the normal law pushes (gap < d_c)");
+    frictional_count_ = ts.declare("frictional_contacts", dim::none, "pairs the friction gate holds frictional");
+    frictional_fraction_ =
+        ts.declare("frictional_fraction", dim::none, "f = frictional contacts / contacts (NaN without contacts)",
+                   Timeseries::Values::may_be_undefined, "frictional_fraction");
+    coordination_frictional_ =
+        ts.declare("coordination_number_frictional", dim::none, "Z_f = 2 frictional contacts / bodies");
+    coordination_ =
+        ts.declare("coordination_number", dim::none, "Z = 2 contacts / bodies", Timeseries::Values::finite, "Z");
+    backbone_ =
+        ts.declare("coordination_number_backbone", dim::none,
+                   "Z without rattlers (bodies with fewer than 4 contacts, 2 if frictional), peeled repeatedly",
+                   Timeseries::Values::finite, "Z_backbone");
+    rattler_count_ = sim.pair_slots().gate ? 2 : 4;
+  }
+  void observe(Simulation& sim, const Observation& now) override {
+    Timeseries& ts = sim.timeseries();
+    const long step = now.step;
+    contacts::ContactStats& stats = sim.contact_store().stats;
+    const double steps = static_cast<double>(stats.interval_steps);
+    ts.record(substeps_mean_, step,
+              steps > 0 ? static_cast<double>(stats.interval_substeps) / steps : sim.clock().planned_substeps);
+    ts.record(substeps_max_, step, steps > 0 ? stats.interval_max_substeps : sim.clock().planned_substeps);
+    ts.record(solver_iterations_, step,
+              stats.interval_solves > 0
+                  ? static_cast<double>(stats.interval_iterations) / static_cast<double>(stats.interval_solves)
+                  : 0.0);
+    ts.record(overlaps_, step, static_cast<double>(stats.overlaps));
+    const contacts::Coordination z = contacts::coordination(sim.contact_store(), sim.bodies(), rattler_count_, counts_);
+    ts.record(contact_count_, step, static_cast<double>(z.contacts));
+    ts.record(frictional_count_, step, static_cast<double>(z.frictional));
+    ts.record(frictional_fraction_, step,
+              z.contacts > 0 ? static_cast<double>(z.frictional) / static_cast<double>(z.contacts) : NAN);
+    ts.record(coordination_frictional_, step,
+              2.0 * static_cast<double>(z.frictional) / static_cast<double>(sim.bodies().size()));
+    ts.record(coordination_, step, z.all);
+    ts.record(backbone_, step, z.backbone);
+    stats.interval_steps = stats.interval_substeps = 0;
+    stats.interval_max_substeps = 0;
+    stats.interval_solves = stats.interval_iterations = 0;
+    stats.interval_rejected = 0;
+  }
+  std::string describe() const override { return "sub-steps, overlaps, contacts"; }
+
+ private:
+  int substeps_mean_ = -1, substeps_max_ = -1, solver_iterations_ = -1, overlaps_ = -1, contact_count_ = -1,
+      frictional_count_ = -1, frictional_fraction_ = -1, coordination_ = -1, coordination_frictional_ = -1,
+      backbone_ = -1;
+  int rattler_count_ = 4;
+  std::vector<int> counts_;
+};
+
+}  // namespace
+
+std::unique_ptr<Observer> contact_network() { return std::make_unique<ContactNetwork>(); }
+
+}  // namespace oobleck

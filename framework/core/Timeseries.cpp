@@ -14,7 +14,7 @@ int Timeseries::declare(const std::string& name, Dimension dimension, const std:
                         const std::string& symbol) {
   for (std::size_t i = 0; i < columns_.size(); ++i)
     if (columns_[i].name == name) return static_cast<int>(i);
-  columns_.push_back({name, dimension, doc, {}, allowed, symbol});
+  columns_.push_back({name, dimension, doc, {}, allowed, symbol, ""});
   columns_.back().values.reserve(reserved_);
   columns_.back().values.resize(steps_.size(), std::numeric_limits<double>::quiet_NaN());
   return static_cast<int>(columns_.size() - 1);

@@ -25,6 +25,7 @@ class Timeseries {
     std::vector<double> values;  // lattice units; NaN where not observed at a row's step
     Values allowed = Values::finite;
     std::string symbol;  // the paper's short name, for summary.json's "rheology" block and the tools; "" for none
+    std::string panel;   // the title of the figure panel tools/plot_run draws it in, with the panel's other columns
   };
 
   /// Declares a column (or returns the existing one of that name). A column
@@ -32,6 +33,8 @@ class Timeseries {
   /// "eta_r", ...): its steady mean and error also appear under that name.
   int declare(const std::string& name, Dimension dimension, const std::string& doc,
               Values allowed = Values::finite, const std::string& symbol = "");
+  /// Puts column `id` in the figure panel titled `title` (plot_run's run figure).
+  void set_panel(int id, const std::string& title) { columns_[static_cast<std::size_t>(id)].panel = title; }
   /// Reserves room for `rows` observations in every column.
   void reserve(std::size_t rows);
   /// Records value (lattice units) of column `id` at `step`; a new step opens

@@ -53,6 +53,8 @@ void write_timeseries(Hdf5File& h5, const Simulation& sim) {
     h5.write(path, values, {rows});
     h5.attribute(path, "unit", u.label(c.dimension));
     h5.attribute(path, "description", c.doc);
+    if (!c.symbol.empty()) h5.attribute(path, "symbol", c.symbol);
+    if (!c.panel.empty()) h5.attribute(path, "panel", c.panel);
   }
 }
 

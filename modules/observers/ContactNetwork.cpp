@@ -44,6 +44,9 @@ class ContactNetwork final : public Observer {
                    "Z without rattlers (bodies with fewer than 4 contacts, 2 if frictional), peeled repeatedly",
                    Timeseries::Values::finite, "Z_backbone");
     rattler_count_ = sim.pair_slots().gate ? 2 : 4;
+    for (const int c : {coordination_, backbone_, coordination_frictional_}) ts.set_panel(c, "coordination number");
+    ts.set_panel(frictional_fraction_, "frictional fraction $f$");
+    for (const int c : {substeps_mean_, substeps_max_}) ts.set_panel(c, "sub-steps per fluid step");
   }
   void observe(Simulation& sim, const Observation& now) override {
     Timeseries& ts = sim.timeseries();

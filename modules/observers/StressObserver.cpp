@@ -39,17 +39,23 @@ class StressObserver final : public Observer {
       if (made[k])
         part_[k] = ts.declare(std::string("stress_xy_") + parts[k], dim::stress,
                               std::string("sigma_xy, ") + parts[k] + " part (modules/observers/SuspensionStress.hpp)");
+    for (const int c : {stress_xy_, part_[0], part_[1], part_[2], part_[3]})
+      if (c >= 0) ts.set_panel(c, "shear stress by part");
     if (bodies)
       pressure_ = ts.declare("pressure", dim::stress, "particle pressure P = -tr(sigma_particle) / 3",
                              Timeseries::Values::finite, "P");
+    if (bodies) ts.set_panel(pressure_, "particle pressure $P$");
     if (sim.domain().sheared()) {
       relative_viscosity_ = ts.declare("relative_viscosity", dim::none, "eta_r = sigma_xy / (eta_f shear_rate)",
                                        Timeseries::Values::finite, "eta_r");
+      ts.set_panel(relative_viscosity_, "relative viscosity $\\eta_r$");
       if (bodies) {
         mu_ = ts.declare("macroscopic_friction", dim::none, "mu = sigma_shear / P (NaN at P = 0)",
                          Timeseries::Values::may_be_undefined, "mu");
         viscous_number_ = ts.declare("viscous_number", dim::none, "Iv = eta_f |shear_rate| / P (NaN at P = 0)",
                                      Timeseries::Values::may_be_undefined, "Iv");
+        ts.set_panel(mu_, "macroscopic friction $\\mu = \\sigma_{xy} / P$");
+        ts.set_panel(viscous_number_, "viscous number $I_v = \\eta_f \\dot\\gamma / P$");
       }
     }
   }

@@ -1,5 +1,5 @@
 // Stokes rescaling (DESIGN.md sec. 2, framework/core/Units.hpp) and the shear
-// thickening it makes affordable (issue 5).
+// thickening it makes affordable.
 //  - Mechanics: a run at a physical shear rate bounded by run.max_steps is,
 //    step for step, the run at s times the rate with every force scale times
 //    s; its outputs are that run's converted back (stresses / s, times x s).

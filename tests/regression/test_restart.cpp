@@ -1,4 +1,4 @@
-// Checkpoint and restart (issue 5; DESIGN.md sec. 5): N steps, a checkpoint
+// Checkpoint and restart (DESIGN.md sec. 5): N steps, a checkpoint
 // and N more steps from it give the same state as 2N steps, bit for bit, at a
 // fixed thread count: populations, bodies, contact histories and the time
 // series. The quick-start suspension (lattice, Lees-Edwards shear, free

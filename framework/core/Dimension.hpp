@@ -29,6 +29,7 @@ inline constexpr Dimension length{1, 0, 0};
 inline constexpr Dimension mass{0, 1, 0};
 inline constexpr Dimension time{0, 0, 1};
 inline constexpr Dimension velocity{1, 0, -1};
+inline constexpr Dimension momentum{1, 1, -1};
 inline constexpr Dimension acceleration{1, 0, -2};
 inline constexpr Dimension rate{0, 0, -1};  // shear rate, frequency
 inline constexpr Dimension density{-3, 1, 0};

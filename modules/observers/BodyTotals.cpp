@@ -12,8 +12,6 @@
 namespace oobleck {
 namespace {
 
-constexpr Dimension kMomentum{1, 1, -1};
-
 class BodyTotalsObserver final : public Observer {
  public:
   bool wanted(const ConfigNode&, const Simulation& sim) const override { return !sim.bodies().empty(); }
@@ -24,7 +22,7 @@ class BodyTotalsObserver final : public Observer {
     volume_fraction_ = ts.declare("volume_fraction", dim::none, "solid volume of the bodies over the box volume",
                                   Timeseries::Values::finite, "phi");
     for (int a = 0; a < 3; ++a)
-      momentum_[a] = ts.declare(std::string("bodies_momentum_") + axes[a], kMomentum,
+      momentum_[a] = ts.declare(std::string("bodies_momentum_") + axes[a], dim::momentum,
                                 std::string("total momentum of the bodies along ") + axes[a]);
   }
   void observe(Simulation& sim, const Observation& now) override {

@@ -13,8 +13,6 @@
 namespace oobleck {
 namespace {
 
-constexpr Dimension kMomentum{1, 1, -1};
-
 class FluidTotalsObserver final : public Observer {
  public:
   bool wanted(const ConfigNode&, const Simulation& sim) const override { return sim.has_lattice(); }
@@ -24,7 +22,7 @@ class FluidTotalsObserver final : public Observer {
     mass_ = ts.declare("mass", dim::mass, "total fluid mass");
     kinetic_energy_ = ts.declare("kinetic_energy", dim::energy, "fluid kinetic energy, sum of rho u^2/2");
     for (int a = 0; a < 3; ++a)
-      momentum_[a] = ts.declare(std::string("momentum_") + axes[a], kMomentum,
+      momentum_[a] = ts.declare(std::string("momentum_") + axes[a], dim::momentum,
                                 std::string("total fluid momentum along ") + axes[a]);
     shear_stress_ = ts.declare("fluid_shear_stress", dim::stress, "volume mean of the fluid viscous stress sigma'_xy");
   }

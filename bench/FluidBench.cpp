@@ -33,7 +33,7 @@ class FluidCase {
       rho = 1.0;
       u = {0.01, 0.0, 0.0};
     });
-    fill_(lattice_, 0.0);
+    fill_(lattice_, domain_, 0.0);
     const auto start = clock::now();
     step(true);  // warm-up, and the calibration of the number of steps per sample
     const double once = std::chrono::duration<double>(clock::now() - start).count();
@@ -59,7 +59,7 @@ class FluidCase {
   void step(bool with_halo) {
     fluid::stream_collide(lattice_, relaxation_, true);
     lattice_.swap();
-    if (with_halo) fill_(lattice_, 0.0, true);
+    if (with_halo) fill_(lattice_, domain_, 0.0, true);
   }
 
   Domain domain_;

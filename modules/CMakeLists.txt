@@ -16,8 +16,8 @@ add_library(oobleck_modules OBJECT
   observers/FluidTotals.cpp
   observers/Observers.cpp
   observers/PairResistance.cpp
+  observers/ShearRate.cpp
   observers/StressObserver.cpp
-  observers/SuspensionStress.cpp
   repulsion/Repulsion.cpp
   shape_clumps/BodyFile.cpp
   shape_clumps/ClumpGenerator.cpp

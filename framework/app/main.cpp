@@ -70,7 +70,7 @@ void progress_line(const Run& run, double elapsed) {
   const long step = sim.clock().step, total = sim.clock().total_steps;
   const double rate = step / std::max(elapsed, 1e-9);
   std::string strain;
-  if (sim.domain().sheared()) strain = fmt::format(", strain {:.3g}", std::abs(sim.domain().shear_rate()) * step);
+  if (sim.domain().sheared()) strain = fmt::format(", strain {:.3g}", sim.domain().strain(sim.clock().time()));
   std::string mlups;
   if (sim.has_lattice()) mlups = fmt::format(", {:.1f} MLUPS", rate * sim.lattice().interior_cells() / 1e6);
   spdlog::info("step {}/{} ({:.0f}%), t = {:.4g} {}{}, {:.0f} steps/s{}, ETA {:.0f} s", step, total,

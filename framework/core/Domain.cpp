@@ -7,6 +7,7 @@
 #include "framework/core/ConfigNode.hpp"
 #include "framework/core/Error.hpp"
 #include "framework/core/Schema.hpp"
+#include "framework/core/StateArchive.hpp"
 
 namespace oobleck {
 
@@ -35,7 +36,13 @@ const Schema& Domain::schema() {
     Schema s("The simulation box in lattice cells, its boundaries and the imposed shear (x velocity, y gradient).");
     s.int_vector3("cells", "lattice cells along x, y, z").at_least(1).mandatory();
     s.block("boundary", faces, "a boundary type per axis: " + listed(kinds)).fallback("{}");
-    s.real("shear_rate", dim::rate, "imposed shear rate du_x/dy; needs walls or lees_edwards on y").fallback("0");
+    s.real("shear_rate", dim::rate,
+           "imposed shear rate du_x/dy; needs walls or lees_edwards on y. With shear_stress: the rate the control "
+           "starts from (default shear_stress over the fluid's viscosity)");
+    s.real("shear_stress", dim::stress,
+           "imposed shear stress sigma_xy of the suspension in place of an imposed rate: the rate follows it "
+           "(the shear_control block says how); needs walls or lees_edwards on y")
+        .above(0);
     s.real("lees_edwards_offset", dim::length, "x displacement of the image above the Lees-Edwards plane at t = 0")
         .fallback("0");
     return s;
@@ -43,11 +50,17 @@ const Schema& Domain::schema() {
   return s;
 }
 
-Domain Domain::from_config(const ConfigNode& node) {
+Domain Domain::from_config(const ConfigNode& node, double viscosity) {
   const ConfigNode faces = node.block("boundary");
   std::array<std::string, 3> names;
   for (int a = 0; a < 3; ++a) names[static_cast<std::size_t>(a)] = faces.text(std::string(1, kAxes[a]));
-  const double shear_rate = node.real("shear_rate");
+  std::optional<double> stress;
+  if (node.has("shear_stress")) stress = node.real("shear_stress");
+  const double shear_rate = node.has("shear_rate") ? node.real("shear_rate") : stress ? *stress / viscosity : 0.0;
+  if (stress && !(shear_rate > 0.0))
+    node.fail("shear_rate", "= " + std::to_string(shear_rate) +
+                                " would start the imposed shear stress from rest or backwards; give a positive rate "
+                                "(or leave it out: the stress over the fluid's viscosity).");
   const std::array<int, 3> cells = node.int_vector3("cells");
   // Cell indices are 32-bit per axis and 64-bit overall: bound both, with the halo.
   double total = 1.0;
@@ -62,15 +75,17 @@ Domain Domain::from_config(const ConfigNode& node) {
     node.fail("cells", "asks for " + std::to_string(total) + " cells with the halo, more than the " +
                            std::to_string(kMostCells) + " a box may have.");
   Domain domain(cells, names, shear_rate, node.real("lees_edwards_offset"));
+  domain.imposed_stress_ = stress;
+  const std::string driver = stress ? "shear_stress" : "shear_rate";
   if (shear_rate != 0.0 && !domain.face(1).carries_shear()) {
     std::vector<std::string> carrying;
     for (const auto& n : BoundaryRegistry::instance().names())
       if (BoundaryRegistry::instance().find(n)->carries_shear()) carrying.push_back(n);
-    node.fail("shear_rate", "is set, but the y faces are " + names[1] +
+    node.fail(driver, "is set, but the y faces are " + names[1] +
                                 ", which cannot carry it: set domain.boundary.y to one of " + listed(carrying) + ".");
   }
   if (shear_rate != 0.0 && !(domain.face(0).periodic() && !domain.face(0).sliding()))
-    node.fail("shear_rate", "is set, but the x faces are " + names[0] + ": the sheared direction x must be periodic.");
+    node.fail(driver, "is set, but the x faces are " + names[0] + ": the sheared direction x must be periodic.");
   if (node.real("lees_edwards_offset") != 0.0 && !domain.face(1).sliding())
     node.fail("lees_edwards_offset", "is set, but domain.boundary.y (" + names[1] + ") does not slide.");
   for (int a = 0; a < 3; ++a) domain.face(a).check(domain, a, faces, std::string(1, kAxes[a]));
@@ -79,7 +94,7 @@ Domain Domain::from_config(const ConfigNode& node) {
 
 Domain::Domain(std::array<int, 3> cells, const std::array<std::string, 3>& boundaries, double shear_rate,
                double offset0)
-    : cells_(cells), shear_rate_(shear_rate), offset0_(offset0) {
+    : cells_(cells), shear_rate_(shear_rate), offset_at_change_(offset0) {
   for (std::size_t a = 0; a < 3; ++a) {
     faces_[a] = BoundaryRegistry::instance().find(boundaries[a]);
     if (!faces_[a])
@@ -91,8 +106,22 @@ Domain::Domain(std::array<int, 3> cells, const std::array<std::string, 3>& bound
 double Domain::image_shift(double time) const {
   if (!face(1).sliding()) return 0.0;
   const double lx = cells_[0];
-  const double d = std::fmod(offset0_ + image_velocity() * time, lx);
+  const double d = std::fmod(offset_at_change_ + image_velocity() * (time - changed_at_), lx);
   return d < 0 ? d + lx : d;
+}
+
+void Domain::set_shear_rate(double rate, double time) {
+  offset_at_change_ = image_shift(time);
+  strain_at_change_ = strain(time);
+  changed_at_ = time;
+  shear_rate_ = rate;
+}
+
+void Domain::archive(StateArchive& a) {
+  a.value("domain.shear_rate", shear_rate_);
+  a.value("domain.offset_at_change", offset_at_change_);
+  a.value("domain.changed_at", changed_at_);
+  a.value("domain.strain_at_change", strain_at_change_);
 }
 
 void Domain::wrap(Eigen::Vector3d& x, Eigen::Vector3d& v, double time) const {
@@ -137,7 +166,10 @@ std::string Domain::describe() const {
   std::ostringstream s;
   s << "  box " << cells_[0] << " x " << cells_[1] << " x " << cells_[2]
     << " cells; faces x: " << face(0).name() << ", y: " << face(1).name() << ", z: " << face(2).name();
-  if (sheared()) s << "; shear rate " << shear_rate_ << " /dt (lattice)";
+  if (imposed_stress_)
+    s << "; shear stress " << *imposed_stress_ << " (lattice) imposed, the rate starting at " << shear_rate_ << " /dt";
+  else if (sheared())
+    s << "; shear rate " << shear_rate_ << " /dt (lattice)";
   s << "\n";
   return s.str();
 }

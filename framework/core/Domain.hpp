@@ -5,12 +5,17 @@
 //   u_x(y) = shear_rate (y - L_y / 2),
 // realised either by walls at y = 0 and y = L_y moving at -+ shear_rate L_y / 2,
 // or by Lees-Edwards planes: the periodic image above moves at
-// U = shear_rate L_y and is displaced by offset(t) = offset_0 + U t (mod L_x)
-// (Lees & Edwards 1972). What each pair of faces does is a registered
-// BoundaryType (periodic, walls, lees_edwards; boundaries/).
+// U = shear_rate L_y and is displaced by offset(t) = offset_0 + int_0^t U dt'
+// (mod L_x) (Lees & Edwards 1972). What each pair of faces does is a
+// registered BoundaryType (periodic, walls, lees_edwards; boundaries/).
+// The rate is imposed (domain.shear_rate) or follows an imposed shear stress
+// (domain.shear_stress, the shear control of framework/sim/ShearControl.hpp),
+// which changes it between fluid steps through set_shear_rate(): the image's
+// offset and the accumulated strain stay continuous across each change.
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "framework/core/BoundaryType.hpp"
@@ -19,13 +24,16 @@ namespace oobleck {
 
 class ConfigNode;
 class Schema;
+class StateArchive;
 
 class Domain {
  public:
   static const Schema& schema();
   /// From the validated `domain` block (lattice units). Throws InputError
   /// for combinations the schema cannot refuse (Lees-Edwards off the y axis, ...).
-  static Domain from_config(const ConfigNode& node);
+  /// `viscosity` (lattice units) gives an imposed stress's starting rate,
+  /// shear_stress / viscosity, where domain.shear_rate does not.
+  static Domain from_config(const ConfigNode& node, double viscosity);
 
   /// `boundaries`: registered BoundaryType names per axis (std::invalid_argument if one is not).
   Domain(std::array<int, 3> cells, const std::array<std::string, 3>& boundaries, double shear_rate,
@@ -37,8 +45,16 @@ class Domain {
   Eigen::Vector3d length() const { return {double(cells_[0]), double(cells_[1]), double(cells_[2])}; }
   double volume() const { return length().prod(); }
 
+  /// The shear rate of the fluid step being run.
   double shear_rate() const { return shear_rate_; }
   bool sheared() const { return shear_rate_ != 0.0; }
+  /// The imposed shear stress sigma_xy the rate follows, when it is imposed (lattice units).
+  const std::optional<double>& imposed_stress() const { return imposed_stress_; }
+  /// Sets the shear rate from lattice time `time` on (the shear control):
+  /// the offset and the strain accumulated up to `time` are kept.
+  void set_shear_rate(double rate, double time);
+  /// Accumulated strain int_0^t |shear_rate| dt' at lattice time t >= the last change.
+  double strain(double time) const { return strain_at_change_ + std::abs(shear_rate_) * (time - changed_at_); }
   /// Imposed streamwise velocity at height y.
   double shear_velocity(double y) const { return shear_rate_ * (y - 0.5 * cells_[1]); }
   /// Velocity of the low (side 0) or high (side 1) face of `axis`.
@@ -61,13 +77,20 @@ class Domain {
   /// Largest speed of the imposed flow, for the Mach number.
   double max_shear_speed() const { return 0.5 * std::abs(shear_rate_) * cells_[1]; }
 
+  /// Saves or restores the shear's history: the rate, when it last changed,
+  /// and the offset and strain then (checkpoints).
+  void archive(StateArchive& archive);
+
   std::string describe() const;
 
  private:
   std::array<int, 3> cells_;
   std::array<const BoundaryType*, 3> faces_;
   double shear_rate_;
-  double offset0_;
+  double offset_at_change_;  // image shift at lattice time changed_at_, before the mod L_x
+  double changed_at_ = 0.0;
+  double strain_at_change_ = 0.0;
+  std::optional<double> imposed_stress_;
 };
 
 }  // namespace oobleck

@@ -70,6 +70,8 @@ class Units {
   double tau() const { return tau_; }
   double viscosity_lattice() const { return (tau_ - 0.5) / 3.0; }  // kinematic, dx^2/dt
   double mach_limit() const { return mach_limit_; }
+  /// How far past mach_limit a lattice flow is refused rather than warned about.
+  static constexpr double kMachRefusal = 5.0;
 
   /// SI value -> lattice value of a quantity of dimension d.
   double to_lattice(double si, Dimension d) const { return si / scale(d); }

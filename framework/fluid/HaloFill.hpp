@@ -16,18 +16,19 @@ namespace oobleck::fluid {
 
 class HaloFill {
  public:
-  /// Throws InputError when a face's boundary type has no halo rule.
-  HaloFill(const StencilTable& stencil, Domain domain);
+  /// The rules of `domain`'s boundary types; throws InputError when a face's
+  /// type has no halo rule.
+  HaloFill(const StencilTable& stencil, const Domain& domain);
 
-  /// Fills the halo of lattice.current() for the state at lattice time `time`.
+  /// Fills the halo of lattice.current() for the state at lattice time `time`
+  /// of `domain` (the one the rules were chosen for, whose shear may have changed).
   /// `x_wrapped`: the x ghosts of a periodic x axis are already filled
   /// (stream_collide with wrap_x), so only the other faces are.
-  void operator()(Lattice& lattice, double time, bool x_wrapped = false) const;
+  void operator()(Lattice& lattice, const Domain& domain, double time, bool x_wrapped = false) const;
   /// True when stream_collide may fill the x ghosts (x is periodic).
   bool sweep_wraps_x() const;
 
  private:
-  Domain domain_;
   InwardDirections inward_;  // [axis][low, high face]: directions entering the box
   std::array<const HaloRule*, 3> rules_{};
 };

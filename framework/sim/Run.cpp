@@ -12,6 +12,7 @@
 #include "framework/core/Registry.hpp"
 #include "framework/core/StateArchive.hpp"
 #include "framework/sim/PairPipeline.hpp"
+#include "framework/sim/ShearControl.hpp"
 
 namespace oobleck {
 namespace {
@@ -25,7 +26,10 @@ const Schema& run_schema() {
     Schema s("How long to run: give exactly one of steps, time or strain.");
     s.integer("steps", "number of fluid steps").at_least(0);
     s.real("time", dim::time, "simulated time; rounded up to whole fluid steps").above(0);
-    s.real("strain", dim::none, "accumulated shear strain shear_rate * t; needs domain.shear_rate").above(0);
+    s.real("strain", dim::none,
+           "accumulated shear strain, the integral of |shear_rate| dt; needs domain.shear_rate or "
+           "domain.shear_stress (whose run ends when the varying rate has reached it)")
+        .above(0);
     s.integer("max_steps",
               "most fluid steps for a run given by time or strain: a longer one is Stokes-rescaled, run s times "
               "faster with every rate and force scale x s (DESIGN.md sec. 2; the report gives s and the Re_p, St "
@@ -77,14 +81,13 @@ double run_length(const ConfigNode& run, const Domain& domain) {
     return static_cast<double>(run.integer("steps"));
   }
   if (run.given("time")) return run.real("time");
-  if (!domain.sheared()) run.fail("strain", "is given, but domain.shear_rate is 0: there is no strain to count.");
+  if (!domain.sheared())
+    run.fail("strain", "is given, but domain.shear_rate is 0 and no domain.shear_stress is set: there is no strain "
+                       "to count.");
   return run.real("strain") / std::abs(domain.shear_rate());
 }
 
 long whole_steps(double length) { return static_cast<long>(std::ceil(length - 1e-9)); }
-
-/// How far past units.mach_limit a lattice run is refused rather than warned about.
-constexpr double kMachRefusal = 5.0;
 
 /// Most fluid steps a run may take: past it a length is a typo or an overflow
 /// (1e10 steps is four months at a thousand steps a second).
@@ -142,6 +145,7 @@ const Schema& Run::schema() {
     s.block("output", shared(output_schema()), output_schema().doc()).fallback("{}");
     s.block("contacts", shared(contacts::PairPipeline::schema()), contacts::PairPipeline::schema().doc())
         .fallback("{}");
+    s.block("shear_control", shared(ShearControl::schema()), ShearControl::schema().doc()).fallback("{}");
     return s;
   }();
   return s;
@@ -199,12 +203,12 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()), variant_(scenario.v
   {  // Stokes rescaling: a run longer than run.max_steps goes s times faster (Units.hpp).
     const ConfigNode plain(without_modules(root), schema(), "", source, &units);
     const ConfigNode run = plain.block("run");
-    steps_physical = run_length(run, Domain::from_config(plain.block("domain")));
+    steps_physical = run_length(run, Domain::from_config(plain.block("domain"), units.viscosity_lattice()));
     if (run.given("max_steps") && whole_steps(steps_physical) > run.integer("max_steps"))
       units.set_stokes_scale(steps_physical / static_cast<double>(run.integer("max_steps")));
   }
   const ConfigNode top(without_modules(root), schema(), "", source, &units);
-  Domain domain = Domain::from_config(top.block("domain"));
+  Domain domain = Domain::from_config(top.block("domain"), units.viscosity_lattice());
   sim_ = std::make_unique<Simulation>(std::move(units), std::move(domain));
   Simulation& sim = *sim_;
 
@@ -228,7 +232,8 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()), variant_(scenario.v
 
   if (sim.domain().sheared()) {
     sim.units().report("shear_rate_lattice", std::abs(sim.domain().shear_rate()), std::nullopt,
-                       "imposed shear rate in 1/dt");
+                       sim.domain().imposed_stress() ? "shear rate in 1/dt at the start of the imposed stress"
+                                                     : "imposed shear rate in 1/dt");
     sim.units().report("Mach_shear", sim.domain().max_shear_speed() / std::sqrt(fluid::kCs2), sim.units().mach_limit(),
                        "largest imposed shear speed over the lattice speed of sound");
   }
@@ -281,13 +286,24 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()), variant_(scenario.v
     pipeline->configure(top.block("contacts"), sim);
     built.push_back(std::move(pipeline));
   }
+  if (sim.domain().imposed_stress()) {  // the rate follows the stress
+    auto control = std::make_unique<ShearControl>();
+    control->configure(top.block("shear_control"), sim,
+                       run.given("strain") ? std::optional<double>(run.real("strain")) : std::nullopt);
+    built.push_back(std::move(control));
+  } else if (top.given("shear_control")) {
+    top.fail("shear_control", "is given, but domain.shear_stress is not: it sets how the rate follows an imposed "
+                              "stress.");
+  } else {
+    resolved_.remove("shear_control");  // its defaults mean nothing at an imposed rate
+  }
   // A lattice flow far past the speed of sound is no flow at all: refuse it.
   if (sim.has_lattice())
     for (const auto& g : sim.units().groups())
-      if (g.name.starts_with("Mach") && g.limit && !(g.value <= kMachRefusal * *g.limit)) {
+      if (g.name.starts_with("Mach") && g.limit && !(g.value <= Units::kMachRefusal * *g.limit)) {
         std::ostringstream m;
         m << source->file << ": " << g.name << " = " << g.value << " (" << g.meaning << ") is more than "
-          << kMachRefusal << " times units.mach_limit = " << *g.limit << ": the lattice cannot carry that flow. Lower "
+          << Units::kMachRefusal << " times units.mach_limit = " << *g.limit << ": the lattice cannot carry that flow. Lower "
           << (g.name == "Mach_shear" ? "domain.shear_rate"
                                      : "modules.fluid_lbm.body_force or the initial flow's amplitude")
           << ", or refine units.dx.";

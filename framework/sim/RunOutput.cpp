@@ -242,7 +242,7 @@ Json summary(const Run& run) {
   j["complete"] = sim.clock().step >= sim.clock().total_steps;  // false after a signal stopped it
   j["time"] = u.to_si(sim.clock().time(), dim::time);
   j["time_unit"] = u.label(dim::time);
-  if (sim.domain().sheared()) j["strain"] = std::abs(sim.domain().shear_rate()) * sim.clock().time();
+  if (sim.domain().sheared()) j["strain"] = sim.domain().strain(sim.clock().time());
   j["wall_time_s"] = run.wall_seconds();
   if (sim.has_lattice() && run.wall_seconds() > 0)
     j["mlups"] = static_cast<double>(sim.lattice().interior_cells()) * static_cast<double>(sim.clock().step) /
@@ -254,7 +254,10 @@ Json summary(const Run& run) {
   units["dt"] = u.dt();
   units["tau"] = u.tau();
   units["viscosity_lattice"] = u.viscosity_lattice();
-  if (sim.domain().sheared()) {
+  if (const auto& stress = sim.domain().imposed_stress()) {  // the rate is an observable
+    units["shear_stress_lattice"] = *stress;
+    units["shear_stress"] = u.to_si(*stress, dim::stress);
+  } else if (sim.domain().sheared()) {
     units["shear_rate_lattice"] = std::abs(sim.domain().shear_rate());
     units["shear_rate"] = u.to_si(std::abs(sim.domain().shear_rate()), dim::rate);  // the physical one
   }
@@ -279,7 +282,10 @@ Json summary(const Run& run) {
   if (!ts.empty()) {
     j["steady_state"]["from_step"] = ts.steady_start();
     j["steady_state"]["samples"] = static_cast<double>(ts.steps().size() - std::min(first, ts.steps().size()));
-    if (sim.domain().sheared())
+    const Timeseries::Column* strain = ts.find("strain");  // recorded where the rate varies
+    if (strain && first < strain->values.size())
+      j["steady_state"]["from_strain"] = strain->values[first];
+    else if (sim.domain().sheared() && !strain)
       j["steady_state"]["from_strain"] = std::abs(sim.domain().shear_rate()) * static_cast<double>(ts.steady_start());
     if (first >= ts.steps().size())
       warnings.emplace_back(

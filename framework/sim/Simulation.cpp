@@ -10,6 +10,10 @@ namespace oobleck {
 void Simulation::archive(StateArchive& a) {
   a.value("clock.step", clock_.step);
   a.value("clock.substeps", clock_.substeps);
+  if (domain_.imposed_stress()) {  // an imposed rate has no history, and its run a fixed length
+    domain_.archive(a);
+    a.value("clock.total_steps", clock_.total_steps);
+  }
   if (lattice_) lattice_->archive(a);
   bodies_.archive(a);
   contact_store_.archive(a, bodies_.sphere_count());

@@ -26,6 +26,8 @@ class Simulation {
   Units& units() { return units_; }
   const Units& units() const { return units_; }
   const Domain& domain() const { return domain_; }
+  /// The box, for the shear control's changes of the rate (Domain::set_shear_rate).
+  Domain& domain() { return domain_; }
   Clock& clock() { return clock_; }
   const Clock& clock() const { return clock_; }
   Timeseries& timeseries() { return timeseries_; }

@@ -83,7 +83,7 @@ void FluidLBM::configure(const ConfigNode& own, Simulation& sim) {
   fluid::Lattice& lattice = sim.create_lattice(stencil, model, precision);
   fluid::initialize_equilibrium(lattice, make_initial_flow(spec, domain));
   halo_fill_.emplace(lattice.stencil(), domain);
-  (*halo_fill_)(lattice, sim.clock().time());
+  (*halo_fill_)(lattice, domain, sim.clock().time());
 
   // Largest speed to expect: the initial flow, or what the body force drives
   // (Poiseuille between the closest walls, else free acceleration over the run).
@@ -121,7 +121,7 @@ void FluidLBM::run(Phase phase, Simulation& sim) {
     fluid::stream_collide(lattice, relaxation_, wrap_x);
   } else {
     lattice.swap();
-    (*halo_fill_)(lattice, sim.clock().end_of_step_time(), wrap_x);
+    (*halo_fill_)(lattice, sim.domain(), sim.clock().end_of_step_time(), wrap_x);
   }
 }
 

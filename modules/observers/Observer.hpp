@@ -11,6 +11,7 @@
 //   suspension_stress   StressObserver.cpp     sigma_xy by part, N1, N2, P, eta_r, mu, Iv
 //   contact_network     ContactNetwork.cpp     sub-steps, solver iterations, Z, f
 //   pair_resistance     PairResistance.cpp     validation: gap and force of two driven bodies
+//   shear_rate          ShearRate.cpp          the rate and strain under an imposed stress
 #include <memory>
 #include <string>
 
@@ -49,5 +50,6 @@ std::unique_ptr<Observer> drag_probe();
 std::unique_ptr<Observer> suspension_stress_observer();
 std::unique_ptr<Observer> contact_network();
 std::unique_ptr<Observer> pair_resistance();
+std::unique_ptr<Observer> shear_rate();
 
 }  // namespace oobleck

@@ -46,7 +46,7 @@ std::span<const Phase> Observers::phases() const { return kPhases; }
 
 Observers::Observers() {
   for (auto make : {fluid_totals, body_totals, drag_probe, suspension_stress_observer, contact_network,
-                    pair_resistance})
+                    pair_resistance, shear_rate})
     parts_.push_back(make());
 }
 

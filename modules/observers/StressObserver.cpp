@@ -13,7 +13,7 @@
 
 #include "framework/sim/Simulation.hpp"
 #include "modules/observers/Observer.hpp"
-#include "modules/observers/SuspensionStress.hpp"
+#include "framework/sim/SuspensionStress.hpp"
 
 namespace oobleck {
 namespace {
@@ -38,7 +38,7 @@ class StressObserver final : public Observer {
     for (int k = 0; k < 4; ++k)
       if (made[k])
         part_[k] = ts.declare(std::string("stress_xy_") + parts[k], dim::stress,
-                              std::string("sigma_xy, ") + parts[k] + " part (modules/observers/SuspensionStress.hpp)");
+                              std::string("sigma_xy, ") + parts[k] + " part (framework/sim/SuspensionStress.hpp)");
     for (const int c : {stress_xy_, part_[0], part_[1], part_[2], part_[3]})
       if (c >= 0) ts.set_panel(c, "shear stress by part");
     if (bodies)

@@ -116,8 +116,8 @@ TEST_CASE("a Lees-Edwards run at integer offset k equals the periodic run of its
           for (int j = 0; j < copies; ++j)
             b.current<double>()[q * b.stride() + b.index((x + j * k) % nx, y + j * ny, z)] = pattern(x, y, z, q);
         }
-  fluid::HaloFill(a.stencil(), le.simulation().domain())(a, 0.0);
-  fluid::HaloFill(b.stencil(), stack.simulation().domain())(b, 0.0);
+  fluid::HaloFill(a.stencil(), le.simulation().domain())(a, le.simulation().domain(), 0.0);
+  fluid::HaloFill(b.stencil(), stack.simulation().domain())(b, stack.simulation().domain(), 0.0);
   for (int s = 0; s < 20; ++s) le.step(), stack.step();
   long mismatches = 0;
   for (int q = 0; q < 19; ++q)
@@ -139,7 +139,7 @@ TEST_CASE("a fractional Lees-Edwards offset interpolates linearly between image 
   for (int q = 0; q < 19; ++q)
     for (int y = 0; y < 4; ++y)
       for (int x = 0; x < 8; ++x) f(q, x, y) = fluid::D3Q19::w[q] * (1.0 + 0.1 * x + 0.01 * q);
-  fluid::HaloFill(lat.stencil(), le.simulation().domain())(lat, 0.0);
+  fluid::HaloFill(lat.stencil(), le.simulation().domain())(lat, le.simulation().domain(), 0.0);
   // Ghost row above (y = 4) at x sees row 0 at x - 2.25: 0.25 f(x - 3) + 0.75 f(x - 2), periodic in x.
   // Direction 4 is (0, -1, 0), entering from above; with the image at rest the Galilean shift vanishes.
   for (int x = 0; x < 8; ++x) {

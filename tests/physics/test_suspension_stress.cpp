@@ -1,4 +1,4 @@
-// The stress of a resolved suspension (modules/observers/SuspensionStress.hpp).
+// The stress of a resolved suspension (framework/sim/SuspensionStress.hpp).
 //  - Exactness of the split: in steady simple shear the mean shear stress is
 //    the same through every plane y = const (momentum balance), and through a
 //    plane that cuts no body it is the fluid's viscous stress alone. The
@@ -13,7 +13,7 @@
 #include <string>
 
 #include "framework/fluid/Fields.hpp"
-#include "modules/observers/SuspensionStress.hpp"
+#include "framework/sim/SuspensionStress.hpp"
 #include "tests/support/TestSupport.hpp"
 
 using namespace oobleck;

@@ -3,7 +3,8 @@
 // fixed thread count: populations, bodies, contact histories and the time
 // series. The quick-start suspension (lattice, Lees-Edwards shear, free
 // bodies, lubrication, repulsion, critical load and Luding friction) carries
-// every kind of state there is. SIGTERM stops a run after the step in progress
+// every kind of state there is; at an imposed shear stress its rate, offset
+// and strain vary too. SIGTERM stops a run after the step in progress
 // with a checkpoint and complete output, and the run continues from it.
 #include <catch2/catch.hpp>
 
@@ -46,16 +47,19 @@ TEST_CASE("a restarted run continues bit for bit", "[restart]") {
   omp_set_num_threads(2);
 #endif
   std::vector<std::string> kShort = ::kShort;
-  const auto [remap, integration, precision] = GENERATE(table<std::string, std::string, std::string>(
-      {{"0 um", "explicit", "double"},
-       {"0.05 um", "explicit", "double"},
-       {"0 um", "implicit", "double"},
-       {"0.05 um", "implicit", "double"},
-       {"0.05 um", "implicit", "float"}}));
+  const auto [remap, integration, precision, driven] = GENERATE(table<std::string, std::string, std::string, std::string>(
+      {{"0 um", "explicit", "double", "rate"},
+       {"0.05 um", "explicit", "double", "rate"},
+       {"0 um", "implicit", "double", "rate"},
+       {"0.05 um", "implicit", "double", "rate"},
+       {"0.05 um", "implicit", "float", "rate"},
+       {"0.05 um", "implicit", "double", "stress"}}));
+  if (driven == "stress") kShort.push_back("domain.shear_stress=41.5 Pa");
   kShort.push_back("modules.coupling_nt.remap_distance=" + remap);
   kShort.push_back("contacts.integration=" + integration);
   kShort.push_back("modules.fluid_lbm.precision=" + precision);
-  INFO("remap_distance " << remap << ", contacts.integration " << integration << ", " << precision << " lattice");
+  INFO("remap_distance " << remap << ", contacts.integration " << integration << ", " << precision << " lattice, "
+                          << driven << " imposed");
   Run straight = test::make_run("quickstart.yaml", kShort);
   for (int s = 0; s < 240; ++s) straight.step();
 
@@ -87,6 +91,14 @@ TEST_CASE("a restarted run continues bit for bit", "[restart]") {
   CHECK(same_bytes(a.contact_store().force_normal, b.contact_store().force_normal));
   CHECK(same_bytes(a.contact_store().force_friction, b.contact_store().force_friction));
   CHECK(same_bytes(a.timeseries().steps(), b.timeseries().steps()));
+  const double time = a.clock().time();
+  CHECK(a.domain().shear_rate() == b.domain().shear_rate());
+  CHECK(a.domain().image_shift(time) == b.domain().image_shift(time));
+  CHECK(a.domain().strain(time) == b.domain().strain(time));
+  if (driven == "stress") {  // the rate did follow the stress
+    const auto& rate = a.timeseries().find("shear_rate")->values;
+    CHECK(rate.back() != rate.front());
+  }
   for (const auto& column : a.timeseries().columns()) {
     if (column.name.starts_with("wall_time.")) continue;  // the one thing that may differ
     INFO(column.name);

@@ -112,6 +112,25 @@ TEST_CASE("bad input exits 2 with a message naming the key, value and what is al
        "domain:\n  cells: [8, 8, 8]\n  boundary: {y: lees_edwards}\n  shear_rate: 0.5\nrun: {steps: 2}\n"
        "modules: {fluid_lbm: {}}\n",
        {"Mach_shear", "units.mach_limit", "Lower domain.shear_rate"}},
+      {"an imposed shear stress of zero",
+       "domain:\n  cells: [8, 8, 8]\n  boundary: {y: lees_edwards}\n  shear_stress: 0\nrun: {steps: 2}\n"
+       "modules: {fluid_lbm: {}}\n",
+       {"bad.yaml:4", "domain.shear_stress = '0'", "out of range", "> 0"}},
+      {"an imposed shear stress on faces that cannot carry it",
+       "domain:\n  cells: [8, 8, 8]\n  shear_stress: 1e-6\nrun: {steps: 2}\nmodules: {fluid_lbm: {}}\n",
+       {"domain.shear_stress", "y faces are periodic", "cannot carry it", "lees_edwards"}},
+      {"an imposed shear stress started from rest",
+       "domain:\n  cells: [8, 8, 8]\n  boundary: {y: lees_edwards}\n  shear_stress: 1e-6\n  shear_rate: 0\n"
+       "run: {steps: 2}\nmodules: {fluid_lbm: {}}\n",
+       {"domain.shear_rate", "positive rate"}},
+      {"an imposed shear stress the lattice cannot carry",
+       "domain:\n  cells: [8, 8, 8]\n  boundary: {y: lees_edwards}\n  shear_stress: 0.1\nrun: {steps: 2}\n"
+       "modules: {fluid_lbm: {}}\n",
+       {"domain.shear_stress = 0.1", "largest admissible stress", "mach_limit", "domain.shear_rate"}},
+      {"a shear control without an imposed stress",
+       "domain:\n  cells: [8, 8, 8]\n  boundary: {y: lees_edwards}\n  shear_rate: 1e-4\nshear_control: {gain: 1}\n"
+       "run: {steps: 2}\nmodules: {fluid_lbm: {}}\n",
+       {"shear_control", "domain.shear_stress is not"}},
       {"two couplings acting on the same bodies",
        "domain: {cells: [16, 16, 16]}\nrun: {steps: 2}\nmodules:\n  fluid_lbm: {}\n  shape_clumps:\n"
        "    placement: list\n    radius: 2\n    bodies: [{position: [8, 8, 8]}]\n  coupling_nt: {}\n"

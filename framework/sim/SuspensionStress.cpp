@@ -1,4 +1,4 @@
-#include "modules/observers/SuspensionStress.hpp"
+#include "framework/sim/SuspensionStress.hpp"
 
 #include "framework/sim/Simulation.hpp"
 
@@ -8,6 +8,9 @@ SuspensionStress suspension_stress(const Simulation& sim, const Eigen::Matrix3d&
   SuspensionStress s;
   const double V = sim.domain().volume();
   s.fluid = fluid_sum / V;
+  if (!sim.has_lattice()) {  // the solvent in the imposed flow, 2 eta_f E
+    s.fluid(0, 1) = s.fluid(1, 0) = sim.units().viscosity_lattice() * sim.domain().shear_rate();
+  }
   for (const Eigen::Matrix3d& m : sim.bodies().moment_fluid) s.hydrodynamic += m;
   s.hydrodynamic /= V;
   const contacts::ContactStore& store = sim.contact_store();

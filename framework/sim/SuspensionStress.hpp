@@ -3,7 +3,9 @@
 // (Batchelor, J. Fluid Mech. 41, 545, 1970; the pair parts as in Mari et al.,
 // J. Rheol. 58, 1693, 2014):
 //   fluid          (1/V) sum_cells sigma'          the lattice's viscous stress,
-//                  solid-covered cells included (framework/fluid/Fields.hpp)
+//                  solid-covered cells included (framework/fluid/Fields.hpp);
+//                  without a lattice, the solvent's 2 eta_f E of the imposed
+//                  shear (sigma_xy = eta_f shear_rate)
 //   hydrodynamic   (1/V) sum_b sum_cells (x - X_b) (x) F_cell,b   coupling moments
 //   lubrication, repulsion, friction
 //                  (1/V) sum_pairs (X_j - X_i) (x) F_i   F_i the part's force on body i

@@ -1,0 +1,91 @@
+// Stress-controlled shear (domain.shear_stress; framework/sim/ShearControl.hpp).
+// References: a Newtonian fluid at an imposed shear stress sigma flows at
+// sigma / eta (plane Couette flow); a suspension at the mean stress of a
+// rate-imposed run returns that run's rate, and its eta_r, within their
+// combined standard errors (on the branch where sigma grows with the rate,
+// Mari et al., PNAS 112, 15326, 2015). The Lees-Edwards offset and the
+// strain stay continuous when the rate changes.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "framework/core/BlockAverage.hpp"
+#include "framework/core/Domain.hpp"
+#include "tests/support/TestSupport.hpp"
+
+using namespace oobleck;
+
+namespace {
+
+/// Steady mean and block-averaged error of the column with short name `symbol`.
+BlockAverage rheology(const Run& run, const std::string& symbol) {
+  const Timeseries& ts = run.simulation().timeseries();
+  for (const auto& c : ts.columns())
+    if (c.symbol == symbol) return block_average(std::span<const double>(c.values).subspan(ts.steady_row()));
+  FAIL("no column with the short name " << symbol);
+  return {};
+}
+
+Run lattice_free(const std::vector<std::string>& keys) {
+  return Run(Scenario::from_file(test::scenario("quickstart.yaml"), keys, "stokes_drag"));
+}
+
+}  // namespace
+
+TEST_CASE("the image offset and the strain stay continuous when the shear rate changes", "[unit][shear_control]") {
+  Domain d({16, 8, 4}, {"periodic", "lees_edwards", "periodic"}, 1e-3, 2.0);
+  // offset(t) = offset_0 + U t with U = rate L_y, until the change at t = 100
+  CHECK(d.image_shift(100.0) == Approx(2.0 + 1e-3 * 8 * 100.0).epsilon(1e-14));
+  d.set_shear_rate(4e-3, 100.0);
+  CHECK(d.image_shift(100.0) == Approx(2.8).epsilon(1e-14));
+  CHECK(d.image_shift(150.0) == Approx(2.8 + 4e-3 * 8 * 50.0).epsilon(1e-14));
+  CHECK(d.strain(150.0) == Approx(1e-3 * 100.0 + 4e-3 * 50.0).epsilon(1e-14));
+  CHECK(d.image_velocity() == Approx(4e-3 * 8));
+  // through the top the image is displaced by the offset of the moment
+  Eigen::Vector3d x(3.0, 8.5, 1.0), v(0.0, 0.0, 0.0);
+  d.wrap(x, v, 150.0);
+  CHECK(x.x() == Approx(16.0 + 3.0 - 4.4).epsilon(1e-14));  // x - offset, back into [0, L_x)
+  CHECK(x.y() == Approx(0.5).epsilon(1e-14));
+  CHECK(v.x() == Approx(-4e-3 * 8).epsilon(1e-14));
+}
+
+TEST_CASE("a Newtonian fluid at an imposed shear stress flows at sigma / eta", "[physics][shear_control][lbm]") {
+  // The control starts at twice the rate and must settle within 0.5 % by
+  // strain 0.5 (steady state within a few tenths of a strain).
+  const std::string scenario = GENERATE("validation/lees_edwards_couette.yaml", "validation/couette_walls.yaml");
+  INFO(scenario);
+  const double eta = (1.1 - 0.5) / 3.0, expected = 1e-4;
+  Run run = test::make_run(scenario, {"domain.shear_stress=" + std::to_string(eta * expected), "domain.shear_rate=2e-4",
+                                      "run={strain: 0.5}", "modules.observers.every=100"});
+  run.execute();
+  const Simulation& sim = run.simulation();
+  CHECK(sim.domain().strain(sim.clock().time()) == Approx(0.5).epsilon(1e-3));
+  CHECK(sim.domain().shear_rate() == Approx(expected).epsilon(5e-3));
+  CHECK(sim.timeseries().find("stress_xy")->values.back() == Approx(eta * expected).epsilon(5e-3));
+}
+
+TEST_CASE("a suspension at the mean stress of a rate-imposed run returns its rate and eta_r",
+          "[physics][shear_control][stokes_drag]") {
+  // The quick-start suspension (phi = 0.40, sigma / sigma_0 ~ 100, friction
+  // active) without the lattice, to strain 4 (steady from strain 1).
+  const std::vector<std::string> keys = {"run={strain: 4}", "modules.observers.discard_strain=1"};
+  Run imposed_rate = lattice_free(keys);
+  imposed_rate.execute();
+  const Units& u = imposed_rate.simulation().units();
+  const BlockAverage sigma = rheology(imposed_rate, "sigma_shear"), eta_r = rheology(imposed_rate, "eta_r");
+  const double rate = imposed_rate.simulation().domain().shear_rate();
+
+  std::vector<std::string> stress_keys = keys;
+  stress_keys.push_back("domain.shear_stress=" + std::to_string(u.to_si(sigma.mean, dim::stress)) + " Pa");
+  Run imposed_stress = lattice_free(stress_keys);
+  imposed_stress.execute();
+  const BlockAverage followed = rheology(imposed_stress, "shear_rate"), eta_r_followed = rheology(imposed_stress, "eta_r");
+  const BlockAverage sigma_held = rheology(imposed_stress, "sigma_shear");
+  INFO("rate " << followed.mean << " +- " << followed.error << " against " << rate);
+  INFO("eta_r " << eta_r_followed.mean << " +- " << eta_r_followed.error << " against " << eta_r.mean << " +- "
+                << eta_r.error);
+  INFO("sigma " << sigma_held.mean << " +- " << sigma_held.error << " against " << sigma.mean);
+  CHECK(std::abs(followed.mean - rate) < 2.0 * followed.error);
+  CHECK(std::abs(eta_r_followed.mean - eta_r.mean) < 2.0 * std::hypot(eta_r.error, eta_r_followed.error));
+  CHECK(std::abs(sigma_held.mean - sigma.mean) < 2.0 * std::hypot(sigma.error, sigma_held.error));
+}

@@ -7,6 +7,7 @@
 // strain stay continuous when the rate changes.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "framework/core/BlockAverage.hpp"
@@ -88,4 +89,59 @@ TEST_CASE("a suspension at the mean stress of a rate-imposed run returns its rat
   CHECK(std::abs(followed.mean - rate) < 2.0 * followed.error);
   CHECK(std::abs(eta_r_followed.mean - eta_r.mean) < 2.0 * std::hypot(eta_r.error, eta_r_followed.error));
   CHECK(std::abs(sigma_held.mean - sigma.mean) < 2.0 * std::hypot(sigma.error, sigma_held.error));
+}
+
+TEST_CASE("the shear control neither runs away nor rings up over strain 10", "[physics][shear_control][slow]") {
+  // The quick-start suspension at sigma_tilde = sigma / sigma_0 about 100
+  // and 1 (sigma_0 = 0.34 Pa), the rate started 30 % off the one it settles
+  // at. Stable: the rate stays inside a factor 3 of its mean, the stress
+  // averages to the target within 5 % over strain 2 to 10, and the spread of
+  // ln(rate) within each unit of strain does not grow: its least-squares
+  // trend over strains 1 to 10 adds less than its median (a ringing control
+  // grows it exponentially). The spread itself is the suspension's: at
+  // sigma_tilde = 100 it is about 0.1, with excursions to 0.2 where a
+  // frictional network forms and lets go.
+  const auto [stress, start] = GENERATE(table<double, std::string>({{41.5, "4200 /s"}, {0.34, "70 /s"}}));
+  INFO("sigma = " << stress << " Pa, starting at " << start);
+  Run run = test::make_run("quickstart.yaml", {"domain.shear_stress=" + std::to_string(stress) + " Pa",
+                                               "domain.shear_rate=" + start, "run={strain: 10, max_steps: 10000}",
+                                               "modules.observers.every=10"});
+  run.execute();
+  const Timeseries& ts = run.simulation().timeseries();
+  const Units& u = run.simulation().units();
+  const auto& rate = ts.find("shear_rate")->values;
+  const auto& strain = ts.find("strain")->values;
+  const auto& sigma = ts.find("stress_xy")->values;
+  std::vector<double> spreads;
+  double log_sum = 0.0, sigma_sum = 0.0;
+  int late = 0;
+  for (int unit = 1; unit < 10; ++unit) {
+    double sum = 0.0, squares = 0.0;
+    int n = 0;
+    for (std::size_t k = 0; k < rate.size(); ++k)
+      if (strain[k] >= unit && strain[k] < unit + 1) {
+        const double l = std::log(rate[k]);
+        sum += l, squares += l * l, ++n;
+        if (unit >= 2) log_sum += l, sigma_sum += sigma[k], ++late;
+      }
+    REQUIRE(n > 10);
+    spreads.push_back(std::sqrt(std::max(0.0, squares / n - (sum / n) * (sum / n))));
+  }
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < spreads.size(); ++k) {
+    const double x = static_cast<double>(k);
+    sx += x, sy += spreads[k], sxx += x * x, sxy += x * spreads[k];
+  }
+  const double m = static_cast<double>(spreads.size());
+  const double trend = (m * sxy - sx * sy) / (m * sxx - sx * sx) * (m - 1.0);
+  std::vector<double> sorted = spreads;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted[sorted.size() / 2], mean_rate = std::exp(log_sum / late);
+  INFO("ln(rate) spread per unit strain: median " << median << ", trend over the run " << trend);
+  CHECK(trend < median);
+  CHECK(u.to_si(sigma_sum / late, dim::stress) == Approx(stress).epsilon(0.05));
+  bool bounded = true;
+  for (double r : rate) bounded = bounded && r > mean_rate / 3.0 && r < 3.0 * mean_rate;
+  CHECK(bounded);
+  CHECK(run.simulation().domain().strain(run.simulation().clock().time()) == Approx(10.0).epsilon(1e-3));
 }

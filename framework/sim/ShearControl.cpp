@@ -22,7 +22,8 @@ const Schema& ShearControl::schema() {
         .fallback("0.25")
         .above(0)
         .at_most(4);
-    s.real("relaxation", dim::none, "strain over which the measured stress is averaged, and the control's time scale")
+    s.real("relaxation", dim::none,
+           "the control's time scale, over which it averages the measured stress, as a strain at the starting rate")
         .fallback("0.02")
         .above(0);
     s.integer("every",
@@ -39,6 +40,9 @@ constexpr Phase kPhases[] = {Phase::observe};
 /// The particle Reynolds number the control keeps below: past it the flow
 /// round a sphere is no longer Stokes flow.
 constexpr double kLargestReynolds = 1.0;
+/// Bound of the control's error 1 - s / sigma* below: a stress spike past
+/// eleven times the target moves the rate no further than one at eleven.
+constexpr double kLargestExcess = 10.0;
 /// A run whose rate falls below this share of the starting rate is taken as jammed.
 constexpr double kJammedShare = 0.01;
 
@@ -71,6 +75,7 @@ void ShearControl::configure(const ConfigNode& own, Simulation& sim, std::option
   strain_ = strain;
   largest_rate_ = largest_rate(sim);
   const double start = d.shear_rate();
+  starting_rate_ = std::abs(start);
   if (start > largest_rate_) {
     const Units& u = sim.units();
     std::ostringstream m;
@@ -95,10 +100,10 @@ void ShearControl::run(Phase, Simulation& sim) {
   if (clock.step % every_ == 0 || clock.step == clock.total_steps) {
     const fluid::FluidTotals totals = sim.has_lattice() ? fluid::fluid_totals(sim.lattice()) : fluid::FluidTotals{};
     const double sigma = suspension_stress(sim, totals.viscous_stress).total()(0, 1);
-    const double w = std::min(1.0, std::abs(d.shear_rate()) * (t - last_update_time_) / relaxation_);
+    const double w = std::min(1.0, starting_rate_ * (t - last_update_time_) / relaxation_);
     filtered_ = measured_ ? filtered_ + w * (sigma - filtered_) : sigma;
     measured_ = true;
-    const double error = filtered_ > 0.0 ? std::clamp(std::log(target_ / filtered_), -1.0, 1.0) : 1.0;
+    const double error = std::clamp(1.0 - filtered_ / target_, -kLargestExcess, 1.0);
     d.set_shear_rate(std::min(largest_rate_, d.shear_rate() * std::exp(gain_ * w * error)), t);
     last_update_time_ = t;
   }

@@ -5,20 +5,24 @@
 // suspension's shear stress sigma_xy (SuspensionStress.hpp: fluid,
 // hydrodynamic and pair parts) and sets the next step's rate
 // (Domain::set_shear_rate, which keeps the Lees-Edwards offset and the strain
-// continuous), every `every` fluid steps. With the strain d = |rate| dt since
-// the last update and
-// w = min(1, d / relaxation):
-//   s    <- s + w (sigma_xy - s)                                 the stress, low-passed over `relaxation` strain
-//   rate <- rate exp(gain w clamp(ln(sigma* / s), -1, 1))        (s <= 0 counts as the clamp's +1)
+// continuous), every `every` fluid steps. With the time dt since the last
+// update, the starting rate rate_0 and w = min(1, rate_0 dt / relaxation):
+//   s    <- s + w (sigma_xy - s)                                 the stress, low-passed over relaxation / rate_0
+//   rate <- rate exp(gain w clamp(1 - s / sigma*, -10, 1))
 // then bounded where the lattice stops carrying the flow (Mach_shear at the
-// 5 units.mach_limit at which an imposed rate is refused, Re_p = 1). In
-// strain, for a medium whose stress follows the rate at once as
-// sigma ~ rate^n, x = ln(rate / rate*) and y = ln(s / sigma*) obey
-//   relaxation y' = n x - y,    relaxation x' = -gain y,
-// with roots relaxation lambda = (-1 +- sqrt(1 - 4 gain n)) / 2: stable for
+// 5 units.mach_limit at which an imposed rate is refused, Re_p = 1). The
+// control runs in time, as a rheometer's does, and on the stress itself, so
+// that the time average of s, and so of sigma_xy, is held at sigma*: in
+// strain units it would weight the instants of fast flow, where a
+// suspension's stress is low, and on ln s the stress's spikes would raise its
+// mean above the target. In
+// time T = relaxation / rate_0, for a medium whose stress follows the rate at
+// once as sigma ~ rate^n, x = ln(rate / rate*) and y = ln(s / sigma*) obey, near the target,
+//   T y' = n x - y,    T x' = -gain y,
+// with roots T lambda = (-1 +- sqrt(1 - 4 gain n)) / 2: stable for
 // every gain > 0 and n > 0, critically damped at gain n = 1/4. The default
 // gain 1/4 is that of a Newtonian fluid (n = 1), which settles to 1 % in
-// about 13 relaxation strains; a shear-thickening suspension (n > 1) settles
+// about 13 T; a shear-thickening suspension (n > 1) settles
 // faster and rings. The microstructure of a dense suspension changes over
 // strains of 0.1 to 1: a relaxation well below that lets the rate follow the
 // stress at a given microstructure (instantaneously n > 0), so the control
@@ -64,6 +68,7 @@ class ShearControl final : public Module {
   double gain_ = 0.25;           // dimensionless
   double relaxation_ = 0.02;     // strain
   double largest_rate_ = 0.0;    // lattice units
+  double starting_rate_ = 0.0;   // lattice units: relaxation / starting_rate_ is the time scale
   double filtered_ = 0.0;        // s, lattice units
   bool measured_ = false;        // s holds a measurement
   long every_ = 1;               // fluid steps between updates

@@ -18,7 +18,8 @@ namespace oobleck {
 const Schema& ShearControl::schema() {
   static const Schema s = [] {
     Schema s("How the shear rate follows domain.shear_stress (framework/sim/ShearControl.hpp); used only with it.");
-    s.real("gain", dim::none, "change of ln(rate) per relaxation strain and unit of ln(target / measured stress)")
+    s.real("gain", dim::none,
+           "change of ln(rate) per relaxation time and unit of the relative error 1 - measured / target stress")
         .fallback("0.25")
         .above(0)
         .at_most(4);
@@ -70,12 +71,12 @@ void ShearControl::configure(const ConfigNode& own, Simulation& sim, std::option
   target_ = *d.imposed_stress();
   gain_ = own.real("gain");
   relaxation_ = own.real("relaxation");
-  every_ = own.has("every") ? own.integer("every")
-                            : std::max(1L, static_cast<long>(0.1 * relaxation_ / std::abs(d.shear_rate())));
-  strain_ = strain;
-  largest_rate_ = largest_rate(sim);
   const double start = d.shear_rate();
   starting_rate_ = std::abs(start);
+  every_ = own.has("every") ? own.integer("every")
+                            : std::max(1L, static_cast<long>(0.1 * relaxation_ / starting_rate_));
+  strain_ = strain;
+  largest_rate_ = largest_rate(sim);
   if (start > largest_rate_) {
     const Units& u = sim.units();
     std::ostringstream m;

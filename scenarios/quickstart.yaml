@@ -7,16 +7,19 @@
 # writes out/quickstart/: summary.json (steady-state means with errors, after
 # strain 0.5), quickstart.h5, quickstart.xdmf, and with tools/plot_run the
 # plot quickstart.png of eta_r, mu, P and Z against strain.
-# The contacts are stepped implicitly (contacts.integration: implicit): 2
-# sub-steps per fluid step, eta_r = 6.90 +- 0.22 against 6.47 +- 0.15 from
-# the explicit strategy at 64.
+# The contacts are stepped implicitly, friction included (contacts.
+# integration: implicit, implicit_friction): 1 sub-step per fluid step,
+# eta_r = 6.84 +- 0.22 against 6.47 +- 0.15 from the explicit strategy at 64
+# and 6.90 +- 0.22 with friction explicit at 2.
 # Keys that matter: domain.shear_rate (sigma / sigma_0), modules.shape_clumps.
 # packing.volume_fraction, modules.friction_luding.mu, modules.critical_load.force.
 # Variants (--variant NAME): lattice (as written); stokes_drag (no lattice:
 # each sphere feels its isolated Stokes drag and torque against the imposed
 # shear flow, besides lubrication and contacts); coulomb (friction at every
 # loaded contact, no critical load); explicit (contacts and lubrication
-# stepped explicitly, the sub-steps short enough for the stiffest law).
+# stepped explicitly, the sub-steps short enough for the stiffest law);
+# explicit_friction (the implicit contacts with friction advanced
+# explicitly, its spring's stable interval bounding the sub-steps).
 name: quickstart
 units:
   dx: 1 um
@@ -48,3 +51,4 @@ variants:  # oobleck run FILE --variant NAME; tools/sweep --set variant=NAME,NAM
   stokes_drag: {modules: {fluid_lbm: null, coupling_nt: null, coupling_stokes_drag: {}}}
   coulomb: {modules: {critical_load: null, coulomb: {}}}
   explicit: {contacts: {integration: explicit}, modules: {lubrication: {integration: explicit}}}
+  explicit_friction: {contacts: {implicit_friction: false}}

@@ -2,46 +2,60 @@
 // The linear system of the pair pipeline's implicit integration
 // (contacts.integration: implicit; PairPipeline.hpp).
 //
-// Over a sub-step dt every pair's lubrication and normal load answers a
+// Over a sub-step dt every pair's lubrication, normal load and friction answer a
 // change dw of its contact velocity linearly (PairResponse): dF_i = -C_p dw with
 //   C_p = c_n n n^T + c_t (I - n n^T),
 //   c_n = R_n + dt k_n          squeeze resistance and the contact's spring constant -dF_n/dh,
-//   c_t = R_t                   shear resistance,
+//   c_t = R_t + dt k_t + g_t    shear resistance, and for a friction spring that holds over the
+//                               step (static friction, contacts.implicit_friction) its constant
+//                               and dashpot,
 // and torques -P (r_ii dw_i + r_ij dw_j), -P (r_ij dw_i + r_jj dw_j) on the
 // tangential angular velocities (lubrication's rotation term),
 // w_p = J_p V the velocity of i's contact point relative to j's, V the
 // bodies' velocities and angular velocities. The linearly implicit
 // (Rosenbrock-) Euler step of the bodies' velocities is then
 //   (M + dt J^T C J) dV = dt F(X_0, V_0),     V_1 = V_0 + dV,
-// F the loads evaluated at the sub-step's start, M the masses and the
-// space-frame inertia tensors. The matrix is symmetric positive definite
+// F the loads evaluated at the sub-step's start (the springs stretched by
+// dt V_0: the normal load at h_0 - dt u_0, the friction spring's trial
+// xi_0 + dt w_t), M the masses and the space-frame inertia tensors. The
+// matrix is symmetric positive definite
 // (C_p >= 0), so it is solved by conjugate gradients, preconditioned by the
 // 3 x 3 translation and rotation blocks of each body (block Jacobi),
 // matrix-free: one pass over the pairs and one over the bodies per iteration,
 // both on all threads, each body summing its own pairs (no atomics, results
 // independent of the thread count).
 //
-// Friction is not in the solve: the tangential law is advanced explicitly
-// at the sub-step's start and its force enters F as a constant, so its
-// stable interval (sqrt(m_red / k_t) for a Luding spring) bounds the
-// sub-step. Its stiffness is moderate (k_t dt^2 / m_red ~ 0.02 at the
-// paper's settings and seven sub-steps per fluid step), and a spring advanced
-// on the solved velocities V_1 instead holds the paper's dense frictional
-// suspension jammed until dt is below about 1/64 of a fluid step, where the
-// explicit strategy and this one advanced from V_0 relax it at any sub-step
-// count from 4 up (the same state, 300 fluid steps).
+// Friction (contacts.implicit_friction, a tangential law that gives its
+// TangentialResponse): every frictional pair enters the solve as a sticking
+// spring, F(w_t) = -k_t xi_0 - (dt k_t + g_t) w_t, solved for like the
+// normal spring. A pair whose law slides at the solved velocities (its
+// trial force there above mu_s F_n) leaves the solve's springs, its sliding
+// force at those velocities held constant, and the network is solved again
+// (warm-started from the last solution), at most PairPipeline::kFrictionRounds
+// times; a pair is never taken back, so the rounds end. The tangential law
+// is then advanced from xi_0 on the final velocities V_1, so that the
+// spring's history is the solve's, and the bodies receive its force there:
+// that of the solve for a sticking pair, mu_k F_n for a sliding one, bounded
+// whatever the step. Deciding stick or slip on the starting velocities
+// instead fails for a stiff spring: any small w_t stretches it past mu_s
+// F_n over the step, and the sliding force, held constant, reverses the
+// pair's slip every step. Without implicit_friction (or for a law that
+// gives no response) the law is advanced explicitly at the sub-step's
+// start, and its stable interval (sqrt(m_red / k_t) for a Luding spring)
+// bounds the sub-step.
 //
 // Stability: for one pair, m u' = -k x - R u, the step reads
 // u_1 (m + R dt + k dt^2) = m u_0 - dt k x_0 with x_1 = x_0 + dt u_1; its
 // amplification matrix has determinant 1 / (1 + a + b) and trace
 // (2 + a) / (1 + a + b) (a = R dt / m, b = k dt^2 / m), so both eigenvalues
 // lie inside the unit circle for every dt > 0 and tend to 0 as dt grows
-// (L-stable). Solving the network as one system, rather than each pair as if
-// alone, keeps this for a body pressed by many stiff contacts at once, where
-// a pair-by-pair update overshoots. The step is first order in dt; the
-// sub-steps resolve the motion (no gap closes by more than
-// contacts.gap_fraction of itself) and the friction spring, not the
-// stiffness of lubrication and the repulsion layer.
+// (L-stable); the same holds for the friction spring in stick (x the
+// spring's stretch, R the shear resistance and dashpot). Solving the
+// network as one system, rather than each pair as if alone, keeps this for
+// a body pressed by many stiff contacts at once, where a pair-by-pair update
+// overshoots. The step is first order in dt; the sub-steps resolve the
+// motion (no gap closes by more than contacts.gap_fraction of itself), not
+// the stiffness of lubrication, the repulsion layer or the friction spring.
 #include <Eigen/Core>
 #include <span>
 #include <vector>

@@ -139,6 +139,18 @@ struct PairResponse {
   double rotation_ii = 0.0, rotation_ij = 0.0, rotation_jj = 0.0;
 };
 
+/// A friction law's force over one sub-step as a linear function of the
+/// tangential contact velocity w_t while the pair sticks:
+///   F(w_t) = force - resistance w_t                 (on i, at the contact point)
+/// e.g. force = -k_t xi_0, resistance = dt k_t + gamma_t for a linear spring
+/// xi_0 + dt w_t with a dashpot, and whether it sticks at the pair's given
+/// velocity (holds: static friction; false: the pair slides).
+struct TangentialResponse {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  double resistance = 0.0;
+  bool holds = false;
+};
+
 /// What every slot's law answers besides its forces.
 class PairLaw {
  public:
@@ -150,10 +162,9 @@ class PairLaw {
     (void)pair;
     return std::numeric_limits<double>::infinity();
   }
-  /// True where a lubrication or normal law gives its linear response (the
-  /// `response` or `stiffness` of its slot): the implicit integration then
-  /// takes the law into its solve, and its stable interval no longer bounds
-  /// the sub-step. A tangential law is never solved for.
+  /// True where the law gives its linear response (the `response` or
+  /// `stiffness` of its slot): the implicit integration then takes the law
+  /// into its solve, and its stable interval no longer bounds the sub-step.
   virtual bool linearized() const { return false; }
   /// One line for the printed pipeline.
   virtual std::string describe() const = 0;
@@ -209,6 +220,15 @@ class TangentialLaw : public PairLaw {
                         std::span<PairLoad> loads) const = 0;
   /// The values it keeps per pair (none unless declared).
   virtual HistoryLayout history_layout() const { return {}; }
+  /// The friction force's linear model over a sub-step dt from `history`
+  /// (the pair's history at the sub-step's start), for the implicit
+  /// integration (ImplicitNetwork.hpp); asked only of frictional pairs, and
+  /// only where linearized() is true.
+  virtual TangentialResponse response(const PairState& pair, double friction_normal_force,
+                                      const PairHistory& history, double dt) const {
+    (void)pair, (void)friction_normal_force, (void)history, (void)dt;
+    return {};
+  }
   double range() const override { return 0.0; }
 };
 

@@ -15,7 +15,7 @@
 namespace oobleck {
 
 /// Bumped whenever Module, Simulation or the registrar change layout.
-inline constexpr int kPluginAbi = 8;
+inline constexpr int kPluginAbi = 9;
 
 /// Collects what a plugin registers; the host commits it only when the whole
 /// plugin loaded, so a failed plugin leaves the registry untouched.

@@ -37,9 +37,14 @@ const Schema& PairPipeline::schema() {
         .at_most(2);
     s.choice("integration", {"explicit", "implicit"},
              "explicit: each law on the sub-step's starting state, the sub-steps short enough for the stiffest "
-             "law; implicit: one linearly implicit Euler step over the contact network for lubrication and the "
-             "normal law, friction explicit, the sub-steps set by the gaps and the friction law's stable interval")
+             "law; implicit: one linearly implicit Euler step over the contact network for lubrication, the "
+             "normal law and (implicit_friction) a sticking friction spring, the sub-steps set by the gaps")
         .fallback("explicit");
+    s.boolean("implicit_friction",
+              "implicit: a sticking pair's friction spring in the solve where the tangential law gives its "
+              "response (false: friction advanced at the sub-step's start, its stable interval bounding the "
+              "sub-step)")
+        .fallback("true");
     s.real("tolerance", dim::none,
            "implicit: relative residual at which the conjugate-gradient solve of the network stops")
         .fallback("1e-6")
@@ -101,11 +106,14 @@ void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
                      ": the friction gate works on the normal contact force, but no module gives one; add repulsion.");
   if (sim.bodies().empty()) throw InputError("modules: pair laws are set, but the scenario has no bodies.");
   implicit_ = own.text("integration") == "implicit";
-  // The implicit solve takes the lubrication and normal laws that give their
-  // response; every other law keeps its stable interval as a bound.
+  implicit_friction_ = implicit_ && own.boolean("implicit_friction") && slots.tangential &&
+                       slots.tangential->linearized();
+  // The implicit solve takes the laws that give their response (friction
+  // only with implicit_friction); every other law keeps its stable interval
+  // as a bound.
   for (const auto& [law, solvable] : {std::pair<const PairLaw*, bool>{slots.lubrication.get(), true},
                                       {slots.normal.get(), true},
-                                      {slots.tangential.get(), false}})
+                                      {slots.tangential.get(), implicit_friction_}})
     if (law) {
       range_ = std::max(range_, law->range());
       if (!(implicit_ && solvable && law->linearized())) timed_laws_.push_back(law);
@@ -353,7 +361,8 @@ void PairPipeline::evaluate_network(Simulation& sim) {
   bodies::Bodies& b = sim.bodies();
   const std::size_t pairs = list_->pairs().size();
   network_.resize(pairs, b.size());
-  for (auto* v : {&normal_force_, &normal_stiffness_}) v->resize(pairs);
+  for (auto* v : {&normal_force_, &normal_stiffness_, &friction_normal_force_, &friction_resistance_}) v->resize(pairs);
+  sticking_.resize(pairs);
   for (auto* v : {&normal_loads_, &friction_loads_}) v->resize(pairs);
   for (auto* v : {&force_, &torque_, &rhs_linear_, &rhs_angular_, &predicted_, &predicted_angular_})
     v->resize(b.size());
@@ -374,6 +383,8 @@ void PairPipeline::evaluate_network(Simulation& sim) {
     const double dt = clock.substep_length();
     linearize(sim, dt, overlaps, first_overlap);
     solve_network(sim, dt);
+    for (int round = 0; implicit_friction_ && round < kFrictionRounds && release_sliding(sim, dt) > 0; ++round)
+      solve_network(sim, dt);
     double longest = longest_accepted(sim, dt);
     if (longest >= dt) {
       apply_network(sim, dt);
@@ -431,6 +442,18 @@ void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::pt
     const std::span<const PairState> states(states_.data() + f, count);
     // friction is advanced here, at the sub-step's start, once per try
     load_batch(slots, states, 0.0, store.histories(f, count), dt, batch, count);
+    // with implicit_friction every frictional pair starts the solve as
+    // sticking, on its linear model from the starting history
+    const PairHistories before = histories_before(store, f, count);
+    for (std::size_t k = 0; k < count && implicit_friction_; ++k) {
+      const std::size_t p = f + k;
+      sticking_[p] = batch.frictional[k];
+      if (!sticking_[p]) continue;
+      const TangentialResponse r =
+          slots.tangential->response(states[k], batch.friction_normal_force[k], before[k], dt);
+      friction_resistance_[p] = r.resistance;
+      batch.friction[k] = PairLoad::at_contact(states[k], r.force - r.resistance * states[k].tangential_velocity());
+    }
     store_batch(sim, f, states, batch, count_overlaps, first);
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t p = f + k;
@@ -438,6 +461,7 @@ void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::pt
       normal_loads_[p] = batch.normal[k];
       friction_loads_[p] = batch.friction[k];
       normal_force_[p] = batch.normal_force[k];
+      friction_normal_force_[p] = batch.friction_normal_force[k];
       normal_stiffness_[p] = slots.normal && slots.normal->linearized() ? slots.normal->stiffness(s) : 0.0;
       // The normal load at h_0 - dt u_0: F(X_0 + dt V_0), so that the solve's
       // response to dV gives the load at h_0 - dt u_1 (as the spring's trial does).
@@ -446,6 +470,7 @@ void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::pt
       PairResponse r;
       if (slots.lubrication && slots.lubrication->linearized()) r = slots.lubrication->response(s);
       r.normal += dt * normal_stiffness_[p];
+      if (implicit_friction_ && sticking_[p]) r.tangential += friction_resistance_[p];
       const auto [i, j] = list_->pairs()[p];
       const auto si = static_cast<std::size_t>(i), sj = static_cast<std::size_t>(j);
       ImplicitNetwork::Link& l = links[p];
@@ -535,21 +560,14 @@ void PairPipeline::apply_network(Simulation& sim, double dt) {
     const auto f = static_cast<std::size_t>(first);
     const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - first));
     const std::span<PairState> states(batch.state.data(), count);
-    for (std::size_t k = 0; k < count; ++k) {
-      const auto [i, j] = list_->pairs()[f + k];
-      const auto si = static_cast<std::size_t>(i), sj = static_cast<std::size_t>(j);
-      states[k] = states_[f + k];
-      states[k].velocity =
-          relative_velocity(b, si, sj, image_velocity_[f + k], predicted_.data(), predicted_angular_.data());
-      states[k].omega_i = predicted_angular_[static_cast<std::size_t>(b.body[si])];
-      states[k].omega_j = predicted_angular_[static_cast<std::size_t>(b.body[sj])];
-    }
+    solved_states(b, f, states);
     const std::span<PairLoad> lubrication(batch.lubrication.data(), count);
     std::fill(lubrication.begin(), lubrication.end(), PairLoad{});
     if (slots.lubrication) slots.lubrication->evaluate(states, 0.0, lubrication);
+    if (implicit_friction_) advance_friction(sim, f, states, dt, batch);
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t p = f + k;
-      const PairLoad& friction = friction_loads_[p];
+      const PairLoad& friction = implicit_friction_ ? batch.friction[k] : friction_loads_[p];
       // the normal load at h_1 = h_0 - dt u_1, linearised; it never pulls
       const double increment =
           std::max(-normal_force_[p], dt * normal_stiffness_[p] * states[k].approach_speed());
@@ -580,6 +598,86 @@ void PairPipeline::apply_network(Simulation& sim, double dt) {
     bodies.force[k] += force_[k];
     bodies.torque[k] += torque_[k];
   }
+}
+
+void PairPipeline::solved_states(const bodies::Bodies& b, std::size_t first, std::span<PairState> states) const {
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const auto [i, j] = list_->pairs()[first + k];
+    const auto si = static_cast<std::size_t>(i), sj = static_cast<std::size_t>(j);
+    states[k] = states_[first + k];
+    states[k].velocity =
+        relative_velocity(b, si, sj, image_velocity_[first + k], predicted_.data(), predicted_angular_.data());
+    states[k].omega_i = predicted_angular_[static_cast<std::size_t>(b.body[si])];
+    states[k].omega_j = predicted_angular_[static_cast<std::size_t>(b.body[sj])];
+  }
+}
+
+long PairPipeline::release_sliding(Simulation& sim, double dt) {
+  const PairSlots& slots = sim.pair_slots();
+  ContactStore& store = sim.contact_store();
+  const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
+  const std::span<ImplicitNetwork::Link> links = network_.links();
+  constexpr std::uint8_t kReleased = 2;
+  long released = 0;
+#pragma omp parallel for schedule(static) reduction(+ : released)
+  for (std::ptrdiff_t start = 0; start < n; start += static_cast<std::ptrdiff_t>(kBatch)) {
+    Batch& batch = batches_[static_cast<std::size_t>(thread_id())];
+    const auto f = static_cast<std::size_t>(start);
+    const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - start));
+    const std::span<PairState> states(batch.state.data(), count);
+    solved_states(sim.bodies(), f, states);
+    const PairHistories before = histories_before(store, f, count);
+    long here = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t p = f + k;
+      if (sticking_[p] && !slots.tangential->response(states[k], friction_normal_force_[p], before[k], dt).holds)
+        sticking_[p] = kReleased, ++here;
+    }
+    if (here == 0) continue;
+    released += here;
+    // a released pair's force at the solved velocities, held in the next solve
+    advance_friction(sim, f, states, dt, batch);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t p = f + k;
+      if (sticking_[p] != kReleased) continue;
+      sticking_[p] = 0;
+      links[p].tangential_coefficient -= friction_resistance_[p];
+      const PairLoad& now = batch.friction[k];
+      PairLoad& total = store.load[p];
+      total.force += now.force - friction_loads_[p].force;
+      total.torque_i += now.torque_i - friction_loads_[p].torque_i;
+      total.torque_j += now.torque_j - friction_loads_[p].torque_j;
+      friction_loads_[p] = now;
+      store.force_friction[p] = now.force;
+    }
+  }
+  return released;
+}
+
+PairHistories PairPipeline::histories_before(const ContactStore& store, std::size_t first, std::size_t count) {
+  const std::size_t size = store.history_layout().size();
+  return {values_before_.data() + first * size, size, engaged_before_.data() + first, count};
+}
+
+void PairPipeline::advance_friction(Simulation& sim, std::size_t first, std::span<const PairState> states, double dt,
+                                    Batch& batch) {
+  ContactStore& store = sim.contact_store();
+  const std::size_t count = states.size();
+  const std::size_t size = store.history_layout().size();
+  // each frictional pair's spring back to the sub-step's start, the others
+  // left cleared by the gate
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t p = first + k;
+    if (!store.frictional[p]) continue;
+    std::copy_n(values_before_.begin() + static_cast<std::ptrdiff_t>(p * size), size,
+                store.history_values.begin() + static_cast<std::ptrdiff_t>(p * size));
+    store.engaged[p] = engaged_before_[p];
+  }
+  const std::span<PairLoad> friction(batch.friction.data(), count);
+  std::fill(friction.begin(), friction.end(), PairLoad{});
+  sim.pair_slots().tangential->evaluate(states, std::span<const std::uint8_t>(store.frictional).subspan(first, count),
+                                         std::span<const double>(friction_normal_force_).subspan(first, count),
+                                         store.histories(first, count), dt, friction);
 }
 
 void PairPipeline::evaluate_implicit_lubrication(Simulation& sim) {

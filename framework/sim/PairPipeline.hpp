@@ -20,17 +20,19 @@
 //   every body sums its own spheres' pairs, so results do not depend on the
 //   thread count). An implicit lubrication law runs in a second pass, on the
 //   velocities the bodies reach under all other loads.
-// integration: explicit (above) or implicit. Implicit takes the lubrication
-//   and normal laws that give their linear response (PairLaw::linearized)
-//   into one linearly implicit Euler step of the bodies' velocities over the
-//   contact network (ImplicitNetwork.hpp): the loads at the sub-step's start
-//   and their responses give (M + dt J^T C J) dV = dt F, solved by conjugate
+// integration: explicit (above) or implicit. Implicit takes the laws that
+//   give their linear response (PairLaw::linearized: lubrication, the normal
+//   law and, with implicit_friction, a sticking friction spring) into one
+//   linearly implicit Euler step of the bodies' velocities over the contact
+//   network (ImplicitNetwork.hpp): the loads at the sub-step's start and
+//   their responses give (M + dt J^T C J) dV = dt F, solved by conjugate
 //   gradients; those laws are then evaluated on V_1 = V_0 + dV (lubrication
 //   on V_1, the normal load at h_0 plus dt k_n u_1 with u_1 the approach
-//   speed), so the bodies receive the loads of the solve, and their stable
-//   intervals no longer bound the sub-step. The gate and the tangential law
-//   act at the sub-step's start, as under explicit integration, and the
-//   tangential law's stable interval still bounds the sub-step.
+//   speed, the friction spring advanced from its starting history on V_1),
+//   so the bodies receive the loads of the solve, and their stable intervals
+//   no longer bound the sub-step. The gate acts at the sub-step's start, as
+//   under explicit integration; a tangential law that is not solved for is
+//   advanced there too, and its stable interval bounds the sub-step.
 #include <memory>
 #include <vector>
 
@@ -60,6 +62,8 @@ class PairPipeline final : public Module {
 
  private:
   static constexpr std::size_t kBatch = 64;
+  /// implicit_friction: most re-solves of a sub-step after releasing sliding pairs.
+  static constexpr int kFrictionRounds = 3;
   /// Scratch for one batch, one per thread.
   struct Batch {
     std::array<PairState, kBatch> state;
@@ -88,10 +92,10 @@ class PairPipeline final : public Module {
   void report_overlaps(Simulation& sim, long overlaps, std::ptrdiff_t first_overlap) const;
   void evaluate(Simulation& sim);
   /// The implicit integration's sub-step (integration: implicit): the
-  /// loads and responses at the start (friction advanced there, explicitly),
-  /// the network solve, and the lubrication and normal loads at the solved
-  /// velocities; a step that would close a gap by more than gap_fraction of
-  /// it is taken again, shorter, from the same friction history.
+  /// loads and responses at the start (friction's trial advanced there),
+  /// the network solve, and the solved-for loads at the solved velocities;
+  /// a step that would close a gap by more than gap_fraction of it is taken
+  /// again, shorter, from the same friction history.
   void evaluate_network(Simulation& sim);
   void linearize(Simulation& sim, double dt, long& overlaps, std::ptrdiff_t& first_overlap);
   /// Solves for the velocities at the sub-step's end (predicted_, predicted_angular_).
@@ -103,6 +107,19 @@ class PairPipeline final : public Module {
   void apply_network(Simulation& sim, double dt);
   /// The velocities the bodies reach over dt under their loads (predicted_, predicted_angular_).
   void reached_velocities(Simulation& sim, double dt);
+  /// The states of the pairs [first, first + states.size()) at the solved velocities.
+  void solved_states(const bodies::Bodies& b, std::size_t first, std::span<PairState> states) const;
+  /// implicit_friction: the pairs solved as sticking whose law slides at the
+  /// solved velocities leave the solve's springs, their force there held
+  /// constant in the next solve; returns how many.
+  long release_sliding(Simulation& sim, double dt);
+  /// The pairs' histories at the start of the implicit sub-step (values_before_).
+  PairHistories histories_before(const ContactStore& store, std::size_t first, std::size_t count);
+  /// implicit_friction: the tangential law on the pairs [first, first +
+  /// states.size()) at their solved states, from the histories at the
+  /// sub-step's start, into batch.friction.
+  void advance_friction(Simulation& sim, std::size_t first, std::span<const PairState> states, double dt,
+                        Batch& batch);
   /// Takes apply_network's loads back.
   void withdraw_network(Simulation& sim);
   /// Second pass for an implicit lubrication law (PairLaw.hpp).
@@ -122,12 +139,14 @@ class PairPipeline final : public Module {
   // implicit integration
   ImplicitNetwork network_;
   std::vector<PairLoad> normal_loads_, friction_loads_;  // per pair: the normal law's at h_0, friction's at V_0
-  std::vector<double> normal_force_, normal_stiffness_;  // per pair
+  std::vector<double> normal_force_, normal_stiffness_, friction_normal_force_;  // per pair
+  std::vector<double> friction_resistance_;  // per pair: the friction spring's -dF/dw_t in the solve
+  std::vector<std::uint8_t> sticking_;       // per pair: in the solve as a sticking spring
   std::vector<Eigen::Vector3d> force_, torque_, rhs_linear_, rhs_angular_;  // per body
   std::vector<Eigen::Vector3d> predicted_angular_;  // per body: omega at the sub-step's end
   std::vector<double> values_before_;               // the pairs' histories, for a sub-step taken again
   std::vector<std::uint8_t> engaged_before_;
-  bool implicit_ = false;
+  bool implicit_ = false, implicit_friction_ = false;
   double tolerance_ = 1e-6;
   int max_iterations_ = 500;
   bool warm_start_ = true;

@@ -50,6 +50,11 @@ void LudingLaw::evaluate(std::span<const contacts::PairState> pairs, std::span<c
       loads[k] = contacts::PairLoad::at_contact(pairs[k], spring_(pairs[k], friction_normal_force[k], history[k], dt));
 }
 
+contacts::TangentialResponse LudingLaw::response(const contacts::PairState& pair, double friction_normal_force,
+                                                const contacts::PairHistory& history, double dt) const {
+  return spring_.response(pair, friction_normal_force, history, dt);
+}
+
 std::string LudingLaw::describe() const {
   std::ostringstream s;
   s << "Luding spring k_t = " << spring_.stiffness << ", mu_s = " << spring_.mu_static

@@ -2,7 +2,9 @@
 // friction_luding: fills the tangential-law slot with Luding's static and
 // kinetic spring (LudingSpring.hpp). mu sets mu_s = mu_k = mu_m (the paper's
 // choice); mu_s and mu_k set them apart. The stable interval of a pair is
-// sqrt(m_red / k_t), under either contacts.integration.
+// sqrt(m_red / k_t); under contacts.integration: implicit the spring of a
+// sticking pair is solved for (LudingSpring::response)
+// and that interval no longer bounds the sub-step.
 #include "framework/contacts/LawModule.hpp"
 #include "framework/contacts/PairLaw.hpp"
 #include "modules/friction_luding/LudingSpring.hpp"
@@ -17,6 +19,9 @@ class LudingLaw final : public contacts::TangentialLaw {
                 std::span<const double> friction_normal_force, const contacts::PairHistories& history, double dt,
                 std::span<contacts::PairLoad> loads) const override;
   contacts::HistoryLayout history_layout() const override { return LudingSpring::layout(); }
+  bool linearized() const override { return true; }
+  contacts::TangentialResponse response(const contacts::PairState& pair, double friction_normal_force,
+                                       const contacts::PairHistory& history, double dt) const override;
   std::string describe() const override;
 
  private:

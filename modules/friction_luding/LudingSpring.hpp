@@ -46,6 +46,15 @@ struct LudingSpring {
     return {xi, -stiffness * xi - damping * vt};
   }
 
+  /// Steps 1 to 3 as a linear function of v_t, -k_t xi' - (dt k_t +
+  /// gamma_t) v_t (xi' the turned spring), and whether step 4 is static.
+  contacts::TangentialResponse response(const contacts::PairState& p, double normal_force,
+                                        const contacts::PairHistory& history, double dt) const {
+    const Trial t = trial(p, history, dt);
+    const double resistance = dt * stiffness + damping;
+    return {t.force + resistance * p.tangential_velocity(), resistance, !(t.force.norm() > mu_static * normal_force)};
+  }
+
   /// Advances the spring in `history` over dt and returns the friction force on i.
   Eigen::Vector3d operator()(const contacts::PairState& p, double normal_force, const contacts::PairHistory& history,
                              double dt) const {

@@ -49,6 +49,9 @@
 #   explicit     contacts and lubrication stepped explicitly, the sub-steps
 #                short enough for the stiffest law (40 to 80 per fluid step):
 #                the reference the implicit default was checked against
+#   explicit_friction  the implicit contacts with friction advanced
+#                explicitly at the sub-step's start: its spring's stable
+#                interval sets the sub-steps (7 at 30 /s, 20 at 3 /s)
 #   double       the populations in double precision
 # Test: tests/regression/test_scenarios.cpp (a few steps of each variant).
 name: paper_base
@@ -87,4 +90,5 @@ variants:  # oobleck run FILE --variant NAME; tools/sweep --set variant=NAME,NAM
   stokes_drag: {modules: {fluid_lbm: null, coupling_nt: null, coupling_stokes_drag: {}}}
   coulomb: {modules: {critical_load: null, coulomb: {}}}
   explicit: {contacts: {integration: explicit}, modules: {lubrication: {integration: explicit}}}
+  explicit_friction: {contacts: {implicit_friction: false}}
   double: {modules: {fluid_lbm: {precision: double}}}

@@ -157,6 +157,50 @@ TEST_CASE("implicit contacts keep Luding's stick and slip bounds", "[physics][co
   CHECK(slid);
 }
 
+TEST_CASE("implicit friction follows the explicit strategy with a stiff spring at one sub-step per fluid step",
+          "[physics][contacts][implicit]") {
+  // The free sphere pressed on the fixed one (F_n = push - F_CL = 0.04) and
+  // pushed along y by 0.01 < mu F_n: the spring holds and the sphere rolls
+  // and creeps round the fixed one against its Stokes drag. k_t = 5e4 gives
+  // k_t dt^2 / m_red = 93 at one sub-step per fluid step, where an explicit
+  // spring needs dt < 2 sqrt(m_red / k_t) = 0.2; the reference is the
+  // explicit strategy at a quarter of its default stiffness fraction (about
+  // 200 sub-steps per fluid step). The friction force and the displacement
+  // agree within 1 % as the sphere goes round.
+  const std::string friction = "  critical_load: {force: 0.01}\n  friction_luding: {mu: 0.5, stiffness: 5.0e4}\n";
+  const auto scene = [&](const std::string& contacts) {
+    std::string text = pressed_pair(0.0035, 0.05, contacts, friction);
+    const std::string push = "body_force: [" + test::num(-0.05) + ", 0, 0]";
+    text.replace(text.find(push), push.size(), "body_force: [" + test::num(-0.05) + ", 0.01, 0]");
+    return text;
+  };
+  Run reference = test::make_run_text(scene("integration: explicit, stiffness_fraction: 0.05"));
+  Run run = test::make_run_text(scene("integration: implicit, adaptive: false"));
+  const Eigen::Vector3d start = run.simulation().bodies().position[1];
+  for (int sample = 1; sample <= 4; ++sample) {
+    // the friction force averaged over the window: the explicit spring rings
+    // at its period 2 pi sqrt(m_red / k_t) = 0.65 fluid steps, which the
+    // implicit step damps
+    Eigen::Vector3d friction = Eigen::Vector3d::Zero(), expected_friction = Eigen::Vector3d::Zero();
+    for (int s = 0; s < 100; ++s) {
+      reference.step(), run.step();
+      friction += run.simulation().contact_store().force_friction[0] / 100.0;
+      expected_friction += reference.simulation().contact_store().force_friction[0] / 100.0;
+    }
+    REQUIRE(run.simulation().contact_store().frictional[0] == 1);
+    const Eigen::Vector3d moved = run.simulation().bodies().position[1] - start;
+    const Eigen::Vector3d expected = reference.simulation().bodies().position[1] - start;
+    INFO("steps " << 100 * sample - 99 << " to " << 100 * sample << ": friction " << friction.transpose()
+                  << " against " << expected_friction.transpose() << "; displacement " << moved.transpose()
+                  << " against " << expected.transpose() << "; sub-steps "
+                  << reference.simulation().clock().substeps);
+    CHECK((friction - expected_friction).norm() <= 0.01 * expected_friction.norm());
+    CHECK((moved - expected).norm() <= 0.01 * expected.norm());
+  }
+  CHECK(run.simulation().clock().substeps == 1);
+  CHECK(run.simulation().contact_store().stats.overlaps == 0);
+}
+
 TEST_CASE("implicit contacts: action equals reaction and momentum is conserved", "[physics][contacts][implicit]") {
   // Three free spheres in a row squeezed together, no drag: the contact
   // loads are internal, so the total momentum only changes by the external push.

@@ -19,10 +19,11 @@ double critical_load(double ratio) {
 }
 
 /// The contact keys of a strategy: "implicit" (the network solve,
-/// contacts.integration: implicit), "pairwise" (explicit contacts, each
-/// pair's lubrication by backward Euler) or "explicit" (all laws explicit).
+/// contacts.integration: implicit, friction explicit as in paper/base.yaml),
+/// "pairwise" (explicit contacts, each pair's lubrication by backward Euler)
+/// or "explicit" (all laws explicit).
 std::string contacts_keys(const std::string& strategy) {
-  return strategy == "implicit" ? "integration: implicit" : "integration: explicit";
+  return strategy == "implicit" ? "integration: implicit, implicit_friction: false" : "integration: explicit";
 }
 std::string lubrication_keys(const std::string& strategy) {
   return strategy == "pairwise" ? "{integration: implicit}" : "{integration: explicit}";

@@ -39,7 +39,15 @@
 // whatever the step. Deciding stick or slip on the starting velocities
 // instead fails for a stiff spring: any small w_t stretches it past mu_s
 // F_n over the step, and the sliding force, held constant, reverses the
-// pair's slip every step. Without implicit_friction (or for a law that
+// pair's slip every step. The step stays stable at any length, but not
+// accurate: over sub-steps longer than about half a frictional pair's
+// spring interval sqrt(m_red / k_t) backward Euler damps the elastic
+// response of the frictional network, its normal forces fall and fewer
+// pairs pass the critical load (on validation/shear_thickening.yaml at
+// 20 /s, 2 sub-steps per fluid step give f = 0.24 and mu = 0.65 where 8 and
+// the explicit reference give f = 0.71, mu = 0.50), so the pipeline bounds
+// the sub-step by contacts.friction_fraction of that interval over the
+// frictional pairs. Without implicit_friction (or for a law that
 // gives no response) the law is advanced explicitly at the sub-step's
 // start, and its stable interval (sqrt(m_red / k_t) for a Luding spring)
 // bounds the sub-step.

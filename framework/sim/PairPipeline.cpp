@@ -58,6 +58,13 @@ const Schema& PairPipeline::schema() {
               "implicit: start each solve from the last one's velocity changes scaled by the sub-step lengths' "
               "ratio (false: from zero)")
         .fallback("true");
+    s.real("friction_fraction", dim::none,
+           "implicit_friction: sub-step at most this fraction of a frictional pair's spring interval (the "
+           "tangential law's stable interval, sqrt(m_red / k_t) for Luding's), for accuracy: at longer sub-steps "
+           "backward Euler damps the contact network's elastic response and the frictional fraction falls")
+        .fallback("0.6")
+        .above(0)
+        .at_most(10);
     s.choice("overlap", {"fail", "count"},
              "at a gap <= 0: fail the run naming the pair and step, or count the event and go on")
         .fallback("fail");
@@ -108,6 +115,7 @@ void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
   implicit_ = own.text("integration") == "implicit";
   implicit_friction_ = implicit_ && own.boolean("implicit_friction") && slots.tangential &&
                        slots.tangential->linearized();
+  tangential_ = slots.tangential.get();
   // The implicit solve takes the laws that give their response (friction
   // only with implicit_friction); every other law keeps its stable interval
   // as a bound.
@@ -133,6 +141,7 @@ void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
              "= " + std::to_string(substeps_) + " is above max_substeps = " + std::to_string(max_substeps_) + ".");
   gap_fraction_ = own.real("gap_fraction");
   stiffness_fraction_ = own.real("stiffness_fraction");
+  friction_fraction_ = own.real("friction_fraction");
   fail_on_overlap_ = own.text("overlap") == "fail";
   tolerance_ = own.real("tolerance");
   max_iterations_ = static_cast<int>(own.integer("max_iterations"));
@@ -189,7 +198,7 @@ void PairPipeline::fill_and_plan(Simulation& sim, double t) {
       const auto f = static_cast<std::size_t>(first);
       const std::span<PairState> states(states_.data() + f, std::min(kBatch, states_.size() - f));
       fill_states(sim, f, states, t);
-      if (adaptive_) shortest = std::min(shortest, shortest_wanted(b, f, states));
+      if (adaptive_) shortest = std::min(shortest, shortest_wanted(b, sim.contact_store().engaged, f, states));
     }
   }
   if (!adaptive_) return;
@@ -229,8 +238,8 @@ void PairPipeline::fill_states(const Simulation& sim, std::size_t first, std::sp
   }
 }
 
-double PairPipeline::shortest_wanted(const bodies::Bodies& b, std::size_t first,
-                                     std::span<const PairState> states) const {
+double PairPipeline::shortest_wanted(const bodies::Bodies& b, std::span<const std::uint8_t> engaged,
+                                     std::size_t first, std::span<const PairState> states) const {
   double shortest = kInfinity;
   for (std::size_t k = 0; k < states.size(); ++k) {
     const PairState& p = states[k];
@@ -247,6 +256,8 @@ double PairPipeline::shortest_wanted(const bodies::Bodies& b, std::size_t first,
     if (p.gap < range_)
       for (const PairLaw* law : timed_laws_)
         shortest = std::min(shortest, stiffness_fraction_ * law->stable_interval(p));
+    if (implicit_friction_ && engaged[first + k])
+      shortest = std::min(shortest, friction_fraction_ * tangential_->stable_interval(p));
   }
   return shortest;
 }

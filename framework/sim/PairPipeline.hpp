@@ -10,6 +10,7 @@
 //     v dt + a dt^2 / 2 <= gap_fraction * h           (closing by at most a fraction of its gap;
 //                                                      v = -dh/dt, a from the held fluid and external loads)
 //     dt_sub <= stiffness_fraction * t_law(pair)      (each law's stable interval)
+//     dt_sub <= friction_fraction * t_friction(pair)  (implicit_friction, frictional pairs: accuracy)
 //   what is left of the fluid step is split evenly into sub-steps no longer
 //   than that, with at least `substeps` per step and none shorter than
 //   1 / max_substeps (a step that needed shorter ones is counted as capped).
@@ -79,7 +80,9 @@ class PairPipeline final : public Module {
   /// lattice time t, and their image velocities.
   void fill_states(const Simulation& sim, std::size_t first, std::span<PairState> states, double t);
   /// The shortest sub-step the pairs [first, first + states.size()) want.
-  double shortest_wanted(const bodies::Bodies& b, std::size_t first, std::span<const PairState> states) const;
+  /// `engaged`: the pairs whose friction law holds a history (frictional).
+  double shortest_wanted(const bodies::Bodies& b, std::span<const std::uint8_t> engaged, std::size_t first,
+                         std::span<const PairState> states) const;
   void count_substeps(Simulation& sim);
   /// All slots on a batch of pairs at their states; the lubrication law
   /// with `lubrication_dt` (skipped if it is implicit and that is negative).
@@ -136,6 +139,7 @@ class PairPipeline final : public Module {
   std::vector<PairLoad> lubrication_loads_;      // per pair, implicit pass
   std::vector<Eigen::Vector3d> predicted_;  // per body: held accelerations (plan), predicted velocities (implicit pass)
   std::vector<const PairLaw*> timed_laws_;  // the laws whose stable interval bounds the sub-step
+  const TangentialLaw* tangential_ = nullptr;
   // implicit integration
   ImplicitNetwork network_;
   std::vector<PairLoad> normal_loads_, friction_loads_;  // per pair: the normal law's at h_0, friction's at V_0
@@ -154,7 +158,7 @@ class PairPipeline final : public Module {
   double range_ = 0.0;
   bool adaptive_ = true, fail_on_overlap_ = true, capped_ = false;
   int substeps_ = 1, max_substeps_ = 1000;
-  double gap_fraction_ = 0.1, stiffness_fraction_ = 0.2;
+  double gap_fraction_ = 0.1, stiffness_fraction_ = 0.2, friction_fraction_ = 0.6;
   std::string slots_text_;
 };
 

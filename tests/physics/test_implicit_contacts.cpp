@@ -250,14 +250,16 @@ TEST_CASE("implicit contacts give the dense frictional rheology of the explicit 
   // critical load, sigma_tilde about 12-27, most contacts frictional. The
   // reference is the explicit strategy at a quarter of its default stiffness
   // fraction (about 270 sub-steps per fluid step); the implicit strategy at
-  // its defaults takes about 25 (friction's stable interval at Stokes scale
-  // 300). mu agrees within two combined standard errors (measured on 2
-  // cores: 0.495 +- 0.028 against 0.457 +- 0.021). eta_r is not compared:
-  // over two units of strain its stress bursts make it differ between runs
-  // by more than its block-average error (the implicit strategy gives
-  // 237 +- 47 and 75 +- 19 at stiffness fractions 0.2 and 0.1, the
-  // reference 581 +- 127); bench/README.md compares whole runs of the
-  // paper's system.
+  // its defaults, friction in the solve, takes about 8 (friction_fraction
+  // of the spring's interval at Stokes scale 300). mu agrees within two
+  // combined standard errors (measured on 2 cores: 0.498 +- 0.028 against
+  // 0.497 +- 0.032; with friction explicit, 25 sub-steps, 0.527 +- 0.024;
+  // friction in the solve without the friction_fraction bound, 2 sub-steps,
+  // 0.649 +- 0.021 and f 0.24 against 0.71: too long a step damps the
+  // network's elastic response). eta_r is not compared: over two units of
+  // strain its stress bursts make it differ between runs by more than its
+  // block-average error; bench/README.md compares whole runs of the paper's
+  // system.
   const auto steady = [](const Run& run, const std::string& column) {
     const Timeseries& ts = run.simulation().timeseries();
     const std::vector<double>& v = ts.find(column)->values;

@@ -242,6 +242,10 @@ TEST_CASE("bad implicit-contact settings are refused naming the key", "[unit][co
                     Catch::Contains("tolerance"));
   CHECK_THROWS_WITH(test::make_run_text(scene("integration: implicit, max_iterations: 0")),
                     Catch::Contains("max_iterations"));
+  CHECK_THROWS_WITH(test::make_run_text(scene("integration: implicit, friction_fraction: -0.5")),
+                    Catch::Contains("friction_fraction"));
+  CHECK_THROWS_WITH(test::make_run_text(scene("integration: implicit, implicit_friction: maybe")),
+                    Catch::Contains("implicit_friction"));
 }
 
 TEST_CASE("implicit contacts give the dense frictional rheology of the explicit strategy at fine sub-steps",

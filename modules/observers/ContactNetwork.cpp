@@ -1,6 +1,7 @@
 // The pair pipeline, when a module fills a pair-law slot:
 //   substeps_mean, substeps_max sub-steps per fluid step since the last observation
-//   solver_iterations           CG iterations per sub-step of the implicit contacts
+//   solver_iterations           CG iterations per network solve of the implicit contacts
+//   solves_per_substep          network solves per sub-step (friction's release rounds, retaken sub-steps)
 //   overlaps                    pair evaluations at a gap <= 0 so far
 //   contacts                    pairs the normal law pushes (gap < d_c)
 //   frictional_contacts         pairs the friction gate holds frictional
@@ -27,8 +28,12 @@ class ContactNetwork final : public Observer {
         ts.declare("substeps_mean", dim::none, "sub-steps per fluid step, mean since the last observation");
     substeps_max_ = ts.declare("substeps_max", dim::none, "sub-steps per fluid step, most since the last observation");
     solver_iterations_ = ts.declare("solver_iterations", dim::none,
-                                    "implicit contacts: conjugate-gradient iterations per sub-step, mean since the "
-                                    "last observation (0 with explicit contacts)");
+                                    "implicit contacts: conjugate-gradient iterations per network solve, mean since "
+                                    "the last observation (0 with explicit contacts)");
+    solves_ = ts.declare("solves_per_substep", dim::none,
+                         "implicit contacts: network solves per sub-step, mean since the last observation (above 1 "
+                         "where sliding pairs were released and the network solved again, or a sub-step was taken "
+                         "again shorter; 0 with explicit contacts)");
     overlaps_ = ts.declare("overlaps", dim::none, "pair evaluations at a gap <= 0 so far");
     contact_count_ = ts.declare("contacts", dim::none, "pairs the normal law pushes (gap < d_c)");
     frictional_count_ = ts.declare("frictional_contacts", dim::none, "pairs the friction gate holds frictional");
@@ -60,6 +65,10 @@ class ContactNetwork final : public Observer {
               stats.interval_solves > 0
                   ? static_cast<double>(stats.interval_iterations) / static_cast<double>(stats.interval_solves)
                   : 0.0);
+    ts.record(solves_, step,
+              stats.interval_substeps > 0
+                  ? static_cast<double>(stats.interval_solves) / static_cast<double>(stats.interval_substeps)
+                  : 0.0);
     ts.record(overlaps_, step, static_cast<double>(stats.overlaps));
     const contacts::Coordination z = contacts::coordination(sim.contact_store(), sim.bodies(), rattler_count_, counts_);
     ts.record(contact_count_, step, static_cast<double>(z.contacts));
@@ -78,7 +87,7 @@ class ContactNetwork final : public Observer {
   std::string describe() const override { return "sub-steps, overlaps, contacts"; }
 
  private:
-  int substeps_mean_ = -1, substeps_max_ = -1, solver_iterations_ = -1, overlaps_ = -1, contact_count_ = -1,
+  int substeps_mean_ = -1, substeps_max_ = -1, solver_iterations_ = -1, solves_ = -1, overlaps_ = -1, contact_count_ = -1,
       frictional_count_ = -1, frictional_fraction_ = -1, coordination_ = -1, coordination_frictional_ = -1,
       backbone_ = -1;
   int rattler_count_ = 4;

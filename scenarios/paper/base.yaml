@@ -59,9 +59,9 @@
 #                against 622 +- 60 at 100 /s, where runs of that length
 #                scatter by more than their errors. A whole run at 3 /s takes
 #                28 min against about 72 (2.4 sub-steps against 20), eta_r, mu, Z
-#                within 0.6 combined errors; at 30 /s it is no faster
-#                (bench/README.md). Use it below the thickening (sigma_tilde
-#                < 1); the file keeps friction explicit.
+#                within 0.6 combined errors; at 100 /s 47 min against 34,
+#                within 1.7 (bench/README.md). Use it below the thickening
+#                (sigma_tilde < 1); the file keeps friction explicit.
 #   double       the populations in double precision
 # Test: tests/regression/test_scenarios.cpp (a few steps of each variant).
 name: paper_base

@@ -273,7 +273,8 @@ void PairPipeline::count_substeps(Simulation& sim) {
 }
 
 void PairPipeline::load_batch(const PairSlots& slots, std::span<const PairState> states, double lubrication_dt,
-                              const PairHistories& history, double dt, Batch& batch, std::size_t count) const {
+                              const PairHistories& history, double dt, Batch& batch, std::size_t count,
+                              bool tangential) const {
   const auto zero = [count](std::array<PairLoad, kBatch>& loads) {
     std::fill(loads.begin(), loads.begin() + static_cast<std::ptrdiff_t>(count), PairLoad{});
     return std::span<PairLoad>(loads.data(), count);
@@ -290,7 +291,8 @@ void PairPipeline::load_batch(const PairSlots& slots, std::span<const PairState>
     slots.gate->evaluate(normal_force, is_frictional, friction_force);
     for (std::size_t k = 0; k < count; ++k)
       if (!is_frictional[k]) history[k].clear();
-    if (slots.tangential) slots.tangential->evaluate(states, is_frictional, friction_force, history, dt, friction);
+    if (slots.tangential && tangential)
+      slots.tangential->evaluate(states, is_frictional, friction_force, history, dt, friction);
   }
 }
 
@@ -451,10 +453,11 @@ void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::pt
     const auto f = static_cast<std::size_t>(start);
     const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - start));
     const std::span<const PairState> states(states_.data() + f, count);
-    // friction is advanced here, at the sub-step's start, once per try
-    load_batch(slots, states, 0.0, store.histories(f, count), dt, batch, count);
-    // with implicit_friction every frictional pair starts the solve as
-    // sticking, on its linear model from the starting history
+    // friction is advanced here, at the sub-step's start, once per try; with
+    // implicit_friction every frictional pair starts the solve as sticking,
+    // on its linear model from the starting history, and the law is advanced
+    // only on the solved velocities (apply_network)
+    load_batch(slots, states, 0.0, store.histories(f, count), dt, batch, count, !implicit_friction_);
     const PairHistories before = histories_before(store, f, count);
     for (std::size_t k = 0; k < count && implicit_friction_; ++k) {
       const std::size_t p = f + k;

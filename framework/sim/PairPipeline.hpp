@@ -85,9 +85,11 @@ class PairPipeline final : public Module {
                          std::span<const PairState> states) const;
   void count_substeps(Simulation& sim);
   /// All slots on a batch of pairs at their states; the lubrication law
-  /// with `lubrication_dt` (skipped if it is implicit and that is negative).
+  /// with `lubrication_dt` (skipped if it is implicit and that is negative),
+  /// the tangential law only if `tangential`.
   void load_batch(const PairSlots& slots, std::span<const PairState> states, double lubrication_dt,
-                  const PairHistories& history, double dt, Batch& batch, std::size_t count) const;
+                  const PairHistories& history, double dt, Batch& batch, std::size_t count,
+                  bool tangential = true) const;
   /// Writes a batch's loads by part and its geometry into the store; counts its overlaps.
   void store_batch(Simulation& sim, std::size_t first, std::span<const PairState> states, const Batch& batch,
                    long& overlaps, std::ptrdiff_t& first_overlap) const;
@@ -95,7 +97,7 @@ class PairPipeline final : public Module {
   void report_overlaps(Simulation& sim, long overlaps, std::ptrdiff_t first_overlap) const;
   void evaluate(Simulation& sim);
   /// The implicit integration's sub-step (integration: implicit): the
-  /// loads and responses at the start (friction's trial advanced there),
+  /// loads and responses at the start (friction advanced there unless solved for),
   /// the network solve, and the solved-for loads at the solved velocities;
   /// a step that would close a gap by more than gap_fraction of it is taken
   /// again, shorter, from the same friction history.

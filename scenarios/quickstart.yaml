@@ -8,9 +8,9 @@
 # strain 0.5), quickstart.h5, quickstart.xdmf, and with tools/plot_run the
 # plot quickstart.png of eta_r, mu, P and Z against strain.
 # The contacts are stepped implicitly, friction included (contacts.
-# integration: implicit, implicit_friction): 1 sub-step per fluid step,
-# eta_r = 6.84 +- 0.22 against 6.47 +- 0.15 from the explicit strategy at 64
-# and 6.90 +- 0.22 with friction explicit at 2.
+# integration: implicit, implicit_friction: true): 1 sub-step per fluid
+# step, eta_r = 6.84 +- 0.22 against 6.47 +- 0.15 from the explicit strategy
+# at 64 and 6.90 +- 0.22 with friction explicit at 2, in the same wall time.
 # Keys that matter: domain.shear_rate (sigma / sigma_0), modules.shape_clumps.
 # packing.volume_fraction, modules.friction_luding.mu, modules.critical_load.force.
 # Variants (--variant NAME): lattice (as written); stokes_drag (no lattice:
@@ -33,7 +33,7 @@ domain:
   shear_rate: 6000 /s
 run:
   strain: 2
-contacts: {integration: implicit}
+contacts: {integration: implicit, implicit_friction: true}  # auto would keep the spring explicit, at 2 sub-steps
 modules:
   fluid_lbm: {initial: {flow: shear}}
   shape_clumps:

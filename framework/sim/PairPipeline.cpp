@@ -40,11 +40,12 @@ const Schema& PairPipeline::schema() {
              "law; implicit: one linearly implicit Euler step over the contact network for lubrication, the "
              "normal law and (implicit_friction) a sticking friction spring, the sub-steps set by the gaps")
         .fallback("explicit");
-    s.boolean("implicit_friction",
-              "implicit: a sticking pair's friction spring in the solve where the tangential law gives its "
-              "response (false: friction advanced at the sub-step's start, its stable interval bounding the "
-              "sub-step)")
-        .fallback("true");
+    s.choice("implicit_friction", {"auto", "true", "false"},
+             "implicit: true puts a sticking pair's friction spring in the solve where the tangential law gives "
+             "its response; false advances friction at the sub-step's start, its stable interval bounding the "
+             "sub-step; auto puts it in the solve only where that bound would ask for more than 8 sub-steps per "
+             "fluid step")
+        .fallback("auto");
     s.real("tolerance", dim::none,
            "implicit: relative residual at which the conjugate-gradient solve of the network stops")
         .fallback("1e-6")
@@ -102,6 +103,24 @@ void PairPipeline::archive(StateArchive& archive) {
   }
 }
 
+double PairPipeline::explicit_friction_substeps(const bodies::Bodies& b, double stiffness_fraction) const {
+  // the lightest pair: two of the lightest free bodies, m_red = m_min / 2
+  // (a free body against a prescribed one has m_red = m_free)
+  double lightest = kInfinity;
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (!b.prescribed[k]) lightest = std::min(lightest, b.mass[k]);
+  PairState pair;
+  pair.reduced_mass = lightest / 2.0;
+  return 1.0 / (stiffness_fraction * tangential_->stable_interval(pair));
+}
+
+bool PairPipeline::friction_in_solve(const std::string& choice, const bodies::Bodies& b,
+                                     double stiffness_fraction) {
+  if (choice != "auto") return choice == "true";
+  explicit_friction_substeps_ = explicit_friction_substeps(b, stiffness_fraction);
+  return explicit_friction_substeps_ > kAutoFrictionSubsteps;
+}
+
 void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
   const PairSlots& slots = sim.pair_slots();
   if (slots.tangential && !slots.gate)
@@ -113,9 +132,9 @@ void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
                      ": the friction gate works on the normal contact force, but no module gives one; add repulsion.");
   if (sim.bodies().empty()) throw InputError("modules: pair laws are set, but the scenario has no bodies.");
   implicit_ = own.text("integration") == "implicit";
-  implicit_friction_ = implicit_ && own.boolean("implicit_friction") && slots.tangential &&
-                       slots.tangential->linearized();
   tangential_ = slots.tangential.get();
+  implicit_friction_ = implicit_ && tangential_ && tangential_->linearized() &&
+                       friction_in_solve(own.text("implicit_friction"), sim.bodies(), own.real("stiffness_fraction"));
   // The implicit solve takes the laws that give their response (friction
   // only with implicit_friction); every other law keeps its stable interval
   // as a bound.
@@ -776,6 +795,11 @@ std::string PairPipeline::describe(Phase phase) const {
       s << "fixed at " << substeps_;
   } else {
     s << slots_text_;
+    if (implicit_)
+      s << "; implicit network, friction " << (implicit_friction_ ? "in the solve" : "explicit");
+    if (explicit_friction_substeps_ > 0.0)
+      s << " (auto: the explicit friction spring would need " << std::ceil(explicit_friction_substeps_)
+        << " sub-steps per fluid step)";
   }
   return s.str();
 }

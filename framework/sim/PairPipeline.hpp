@@ -34,6 +34,8 @@
 //   no longer bound the sub-step. The gate acts at the sub-step's start, as
 //   under explicit integration; a tangential law that is not solved for is
 //   advanced there too, and its stable interval bounds the sub-step.
+//   implicit_friction: auto (the default) solves for friction only where
+//   that bound would cost more sub-steps than the solve's re-solves.
 #include <memory>
 #include <vector>
 
@@ -65,6 +67,14 @@ class PairPipeline final : public Module {
   static constexpr std::size_t kBatch = 64;
   /// implicit_friction: most re-solves of a sub-step after releasing sliding pairs.
   static constexpr int kFrictionRounds = 3;
+  /// implicit_friction: auto puts friction in the solve where its explicit
+  /// stable interval would ask for more sub-steps per fluid step than this.
+  /// The crossover measured on the paper's system (bench/README.md, "Time to
+  /// one steady-state point"): the explicit spring's 20 sub-steps at 3 /s
+  /// cost four times the solve's 2.4 (1.3 solves each); at 7 and at 4
+  /// sub-steps (30 and 100 /s) the explicit spring is as fast or faster,
+  /// the solve then releasing many sliding pairs (3 solves per sub-step).
+  static constexpr double kAutoFrictionSubsteps = 8.0;
   /// Scratch for one batch, one per thread.
   struct Batch {
     std::array<PairState, kBatch> state;
@@ -84,6 +94,11 @@ class PairPipeline final : public Module {
   double shortest_wanted(const bodies::Bodies& b, std::span<const std::uint8_t> engaged, std::size_t first,
                          std::span<const PairState> states) const;
   void count_substeps(Simulation& sim);
+  /// Sub-steps per fluid step the tangential law's stable interval asks for
+  /// on the lightest pair of free bodies: 1 / (stiffness_fraction t_law).
+  double explicit_friction_substeps(const bodies::Bodies& b, double stiffness_fraction) const;
+  /// implicit_friction's choice (auto|true|false) resolved on these bodies.
+  bool friction_in_solve(const std::string& choice, const bodies::Bodies& b, double stiffness_fraction);
   /// All slots on a batch of pairs at their states; the lubrication law
   /// with `lubrication_dt` (skipped if it is implicit and that is negative),
   /// the tangential law only if `tangential`.
@@ -161,6 +176,7 @@ class PairPipeline final : public Module {
   bool adaptive_ = true, fail_on_overlap_ = true, capped_ = false;
   int substeps_ = 1, max_substeps_ = 1000;
   double gap_fraction_ = 0.1, stiffness_fraction_ = 0.2, friction_fraction_ = 0.6;
+  double explicit_friction_substeps_ = 0.0;  // implicit_friction auto: its estimate (0 otherwise)
   std::string slots_text_;
 };
 

@@ -27,10 +27,12 @@
 # The coupling maps a body's solid fractions anew only once it has moved
 # 0.05 dx (remap_distance): on the quick-start suspension this changes eta_r
 # by 0.2 % (its error bar is 2.4 %) and saves two thirds of the mapping.
-# The contacts are stepped implicitly, friction explicitly (contacts.
-# integration: implicit, implicit_friction: false, framework/contacts/
-# ImplicitNetwork.hpp): 7 sub-steps per fluid step where
-# the explicit strategy takes 40 to 80. In a 48^3 box at 30 /s to strain 1.5
+# The contacts are stepped implicitly (contacts.integration: implicit,
+# framework/contacts/ImplicitNetwork.hpp), the friction spring in the solve
+# where its explicit stable interval would ask for more than 8 sub-steps per
+# fluid step (implicit_friction: auto; below 30 /s here, where the Stokes
+# rescaling stiffens it) and explicit above: 2 to 7 sub-steps per fluid step
+# where the explicit strategy takes 40 to 80. In a 48^3 box at 30 /s to strain 1.5
 # it gives eta_r = 108 +- 5, mu = 0.625 +- 0.013, Z = 3.64 +- 0.06 against
 # 91 +- 6, 0.642 +- 0.017, 3.58 +- 0.06 from the explicit strategy with
 # explicit lubrication at 81 sub-steps (bench/README.md).
@@ -50,18 +52,14 @@
 #   explicit     contacts and lubrication stepped explicitly, the sub-steps
 #                short enough for the stiffest law (40 to 80 per fluid step):
 #                the reference the implicit default was checked against
-#   implicit_friction  the friction spring in the implicit solve too, the
-#                sub-steps bounded by 0.6 of its interval over the frictional
-#                pairs only: in the 48^3 box to strain 1.5, 2.2 sub-steps at
-#                3 /s (20 as written, 2.8 times the wall time) and 2 at 100 /s
-#                (4); mu within 1.4 combined errors at both, eta_r within 0.1
-#                at 3 /s but 372 +- 38
-#                against 622 +- 60 at 100 /s, where runs of that length
-#                scatter by more than their errors. A whole run at 3 /s takes
-#                28 min against about 72 (2.4 sub-steps against 20), eta_r, mu, Z
-#                within 0.6 combined errors; at 100 /s 47 min against 34,
-#                within 1.7 (bench/README.md). Use it below the thickening
-#                (sigma_tilde < 1); the file keeps friction explicit.
+#   implicit_friction  the friction spring in the implicit solve at every
+#                rate, the sub-steps bounded by 0.6 of its interval over the
+#                frictional pairs only
+#   explicit_friction  the friction spring explicit at every rate, its
+#                stable interval bounding the sub-steps. Whole runs of the
+#                two (bench/README.md): at 3 /s 28 min with the solve against
+#                about 72 (2.4 sub-steps against 20), eta_r, mu, Z within 0.6
+#                combined errors; at 100 /s 47 min against 34, within 1.7.
 #   double       the populations in double precision
 # Test: tests/regression/test_scenarios.cpp (a few steps of each variant).
 name: paper_base
@@ -82,7 +80,6 @@ output:
   checkpoint_every: 5000
 contacts:
   integration: implicit
-  implicit_friction: false  # friction explicit until whole runs of this box compare (header)
   max_substeps: 2000
 modules:
   fluid_lbm: {initial: {flow: shear}, precision: float}
@@ -102,4 +99,5 @@ variants:  # oobleck run FILE --variant NAME; tools/sweep --set variant=NAME,NAM
   coulomb: {modules: {critical_load: null, coulomb: {}}}
   explicit: {contacts: {integration: explicit}, modules: {lubrication: {integration: explicit}}}
   implicit_friction: {contacts: {implicit_friction: true}}
+  explicit_friction: {contacts: {implicit_friction: false}}
   double: {modules: {fluid_lbm: {precision: double}}}

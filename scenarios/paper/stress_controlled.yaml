@@ -43,7 +43,6 @@ output:
   checkpoint_every: 5000
 contacts:
   integration: implicit
-  implicit_friction: false  # friction explicit until whole runs of this box compare (header)
   max_substeps: 2000
 modules:
   fluid_lbm: {initial: {flow: shear}, precision: float}

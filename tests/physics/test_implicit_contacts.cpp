@@ -201,6 +201,34 @@ TEST_CASE("implicit friction follows the explicit strategy with a stiff spring a
   CHECK(run.simulation().contact_store().stats.overlaps == 0);
 }
 
+TEST_CASE("implicit_friction auto solves for the spring only where its explicit bound asks for over 8 sub-steps",
+          "[unit][contacts][implicit]") {
+  // The pressed pair of the test above, rolling under the side push: with
+  // k_t dt^2 / m_red = 93 an explicit spring needs sqrt(93) / 0.2 = 48
+  // sub-steps per fluid step (stiffness_fraction 0.2), with 0.93 it needs
+  // 4.8. auto must run bit for bit as true in the first case and as false in
+  // the second.
+  const auto scene = [](double stiffness, const std::string& choice) {
+    std::string text = pressed_pair(0.0035, 0.05, "integration: implicit, implicit_friction: " + choice,
+                                    "  critical_load: {force: 0.01}\n  friction_luding: {mu: 0.5, stiffness: " +
+                                        test::num(stiffness) + "}\n");
+    const std::string push = "body_force: [" + test::num(-0.05) + ", 0, 0]";
+    text.replace(text.find(push), push.size(), "body_force: [" + test::num(-0.05) + ", 0.01, 0]");
+    return text;
+  };
+  for (const auto& [stiffness, equivalent] : {std::pair{5.0e4, "true"}, std::pair{5.0e2, "false"}}) {
+    Run automatic = test::make_run_text(scene(stiffness, "auto"));
+    Run chosen = test::make_run_text(scene(stiffness, equivalent));
+    Run other = test::make_run_text(scene(stiffness, std::string(equivalent) == "true" ? "false" : "true"));
+    for (int s = 0; s < 50; ++s) automatic.step(), chosen.step(), other.step();
+    INFO("k_t = " << stiffness << ": auto should run as implicit_friction: " << equivalent);
+    REQUIRE(automatic.simulation().contact_store().frictional[0] == 1);
+    const auto& position = [](const Run& run) { return run.simulation().bodies().position[1]; };
+    CHECK(position(automatic) == position(chosen));
+    CHECK(position(automatic) != position(other));
+  }
+}
+
 TEST_CASE("implicit contacts: action equals reaction and momentum is conserved", "[physics][contacts][implicit]") {
   // Three free spheres in a row squeezed together, no drag: the contact
   // loads are internal, so the total momentum only changes by the external push.

@@ -52,7 +52,7 @@ oobleck_layer(contacts
   SOURCES contacts/ContactStore.cpp contacts/Coordination.cpp contacts/ImplicitNetwork.cpp
   LAYERS oobleck_bodies)
 oobleck_layer(sim
-  SOURCES sim/PairPipeline.cpp sim/Run.cpp sim/RunOutput.cpp sim/Scheduler.cpp sim/ShearControl.cpp sim/Simulation.cpp
+  SOURCES sim/PairPipeline.cpp sim/PressureControl.cpp sim/Run.cpp sim/RunOutput.cpp sim/Scheduler.cpp sim/ShearControl.cpp sim/Simulation.cpp
           sim/SuspensionStress.cpp
   LAYERS oobleck_io oobleck_contacts oobleck_fluid)
 

@@ -39,6 +39,7 @@ add_executable(oobleck_tests
   physics/test_jamming.cpp
   physics/test_lubrication.cpp
   physics/test_poiseuille.cpp
+  physics/test_pressure_control.cpp
   physics/test_shear_control.cpp
   physics/test_stokes_drag.cpp
   physics/test_taylor_green.cpp

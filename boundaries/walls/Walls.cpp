@@ -17,7 +17,7 @@ class Walls final : public BoundaryType {
   bool carries_shear() const override { return true; }
   Eigen::Vector3d face_velocity(const Domain& domain, int axis, int side) const override {
     if (axis != 1) return Eigen::Vector3d::Zero();
-    return {domain.shear_velocity(side == 0 ? 0.0 : domain.cells()[1]), 0.0, 0.0};
+    return {domain.shear_velocity(side == 0 ? 0.0 : domain.length().y()), 0.0, 0.0};
   }
 };
 

@@ -8,13 +8,14 @@
 
 namespace oobleck::bodies {
 
-void NeighbourList::archive(StateArchive& a) {
+void NeighbourList::archive(StateArchive& a, bool height) {
   a.scope("neighbours.");
   a.vector("pairs", pairs_);
   a.vector("built_at", built_at_);
   a.vector("built_radius", built_radius_);
   a.value("built_offset", built_offset_);
   a.value("builds", builds_);
+  if (height) a.value("built_height", built_height_);
   a.scope("");
 }
 namespace {
@@ -44,6 +45,8 @@ bool NeighbourList::needs_rebuild(const Bodies& bodies, const Domain& domain, do
     drift = std::abs(domain.image_shift(time) - built_offset_);
     drift = std::min(drift, domain.length().x() - drift);
   }
+  // a box whose height follows a pressure moves the images above and below
+  if (domain.imposed_pressure()) drift += std::abs(domain.length().y() - built_height_);
   return 2.0 * worst + drift > skin_;
 }
 
@@ -59,6 +62,7 @@ void NeighbourList::build(const Bodies& bodies, const Domain& domain, double tim
   built_at_ = bodies.sphere_position;
   built_radius_ = bodies.radius;
   built_offset_ = domain.image_shift(time);
+  built_height_ = domain.length().y();
   const std::size_t n = bodies.sphere_count();
   if (n < 2) return;
 

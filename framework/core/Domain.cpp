@@ -43,6 +43,11 @@ const Schema& Domain::schema() {
            "imposed shear stress sigma_xy of the suspension in place of an imposed rate: the rate follows it "
            "(the shear_control block says how); needs walls or lees_edwards on y")
         .above(0);
+    s.real("pressure", dim::stress,
+           "imposed particle pressure P = -tr(sigma_particle) / 3: the box's height along y follows it and the "
+           "volume fraction is an output (the pressure_control block says how); lattice-free media only, with "
+           "periodic or lees_edwards y faces")
+        .above(0);
     s.real("lees_edwards_offset", dim::length, "x displacement of the image above the Lees-Edwards plane at t = 0")
         .fallback("0");
     return s;
@@ -76,6 +81,13 @@ Domain Domain::from_config(const ConfigNode& node, double viscosity) {
                            std::to_string(kMostCells) + " a box may have.");
   Domain domain(cells, names, shear_rate, node.real("lees_edwards_offset"));
   domain.imposed_stress_ = stress;
+  if (node.has("pressure")) {
+    domain.imposed_pressure_ = node.real("pressure");
+    if (!domain.face(1).periodic())
+      node.fail("pressure", "is set, but the y faces are " + names[1] +
+                                ": the box's height follows the pressure through periodic y faces (periodic or "
+                                "lees_edwards).");
+  }
   const std::string driver = stress ? "shear_stress" : "shear_rate";
   if (shear_rate != 0.0 && !domain.face(1).carries_shear()) {
     std::vector<std::string> carrying;
@@ -94,7 +106,10 @@ Domain Domain::from_config(const ConfigNode& node, double viscosity) {
 
 Domain::Domain(std::array<int, 3> cells, const std::array<std::string, 3>& boundaries, double shear_rate,
                double offset0)
-    : cells_(cells), shear_rate_(shear_rate), offset_at_change_(offset0) {
+    : cells_(cells),
+      length_(double(cells[0]), double(cells[1]), double(cells[2])),
+      shear_rate_(shear_rate),
+      offset_at_change_(offset0) {
   for (std::size_t a = 0; a < 3; ++a) {
     faces_[a] = BoundaryRegistry::instance().find(boundaries[a]);
     if (!faces_[a])
@@ -105,7 +120,7 @@ Domain::Domain(std::array<int, 3> cells, const std::array<std::string, 3>& bound
 
 double Domain::image_shift(double time) const {
   if (!face(1).sliding()) return 0.0;
-  const double lx = cells_[0];
+  const double lx = length_.x();
   const double d = std::fmod(offset_at_change_ + image_velocity() * (time - changed_at_), lx);
   return d < 0 ? d + lx : d;
 }
@@ -117,18 +132,30 @@ void Domain::set_shear_rate(double rate, double time) {
   shear_rate_ = rate;
 }
 
+void Domain::set_height(double height, double time) {
+  offset_at_change_ = image_shift(time);
+  strain_at_change_ = strain(time);
+  changed_at_ = time;
+  length_.y() = height;
+}
+
 void Domain::archive(StateArchive& a) {
   a.value("domain.shear_rate", shear_rate_);
   a.value("domain.offset_at_change", offset_at_change_);
   a.value("domain.changed_at", changed_at_);
   a.value("domain.strain_at_change", strain_at_change_);
+  if (imposed_pressure_) {
+    a.value("domain.height", length_.y());
+    a.value("domain.dilation_rate", dilation_rate_);
+  }
 }
 
 void Domain::wrap(Eigen::Vector3d& x, Eigen::Vector3d& v, double time) const {
   const Eigen::Vector3d L = length();
-  if (face(1).sliding()) {
+  if (face(1).periodic()) {
     const double images = std::floor(x.y() / L.y());  // planes crossed upwards (negative: downwards)
-    if (images != 0.0) {
+    v.y() -= images * dilation_rate_ * L.y();
+    if (images != 0.0 && face(1).sliding()) {
       x.y() -= images * L.y();
       x.x() -= images * image_shift(time);
       v.x() -= images * image_velocity();
@@ -151,6 +178,7 @@ Eigen::Vector3d Domain::separation(const Eigen::Vector3d& a, const Eigen::Vector
   if (face(1).periodic() && std::abs(d.y()) > 0.5 * L.y()) {
     const double sign = d.y() > 0 ? -1.0 : 1.0;  // use b's image below (-1) or above (+1)
     d.y() += sign * L.y();
+    if (image_velocity) image_velocity->y() = sign * dilation_rate_ * L.y();
     if (face(1).sliding()) {
       d.x() += sign * image_shift(time);
       if (image_velocity) image_velocity->x() = sign * this->image_velocity();
@@ -166,6 +194,7 @@ std::string Domain::describe() const {
   std::ostringstream s;
   s << "  box " << cells_[0] << " x " << cells_[1] << " x " << cells_[2]
     << " cells; faces x: " << face(0).name() << ", y: " << face(1).name() << ", z: " << face(2).name();
+  if (imposed_pressure_) s << "; particle pressure " << *imposed_pressure_ << " (lattice) imposed, the height following it";
   if (imposed_stress_)
     s << "; shear stress " << *imposed_stress_ << " (lattice) imposed, the rate starting at " << shear_rate_ << " /dt";
   else if (sheared())

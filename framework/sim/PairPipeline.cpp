@@ -93,7 +93,7 @@ Eigen::Vector3d relative_velocity(const bodies::Bodies& b, std::size_t si, std::
 std::span<const Phase> PairPipeline::phases() const { return kPhases; }
 
 void PairPipeline::archive(StateArchive& archive) {
-  list_->archive(archive);
+  list_->archive(archive, moving_height_);
   // the implicit plan's accelerations use the last sub-step's contact loads,
   // the solve's warm start the last solution
   if (implicit_) {
@@ -132,6 +132,7 @@ void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
                      ": the friction gate works on the normal contact force, but no module gives one; add repulsion.");
   if (sim.bodies().empty()) throw InputError("modules: pair laws are set, but the scenario has no bodies.");
   implicit_ = own.text("integration") == "implicit";
+  moving_height_ = sim.domain().imposed_pressure().has_value();
   tangential_ = slots.tangential.get();
   implicit_friction_ = implicit_ && tangential_ && tangential_->linearized() &&
                        friction_in_solve(own.text("implicit_friction"), sim.bodies(), own.real("stiffness_fraction"));

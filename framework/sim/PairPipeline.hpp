@@ -168,6 +168,7 @@ class PairPipeline final : public Module {
   std::vector<double> values_before_;               // the pairs' histories, for a sub-step taken again
   std::vector<std::uint8_t> engaged_before_;
   bool implicit_ = false, implicit_friction_ = false;
+  bool moving_height_ = false;  // the box's height follows an imposed pressure
   double tolerance_ = 1e-6;
   int max_iterations_ = 500;
   bool warm_start_ = true;

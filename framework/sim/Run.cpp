@@ -12,6 +12,7 @@
 #include "framework/core/Registry.hpp"
 #include "framework/core/StateArchive.hpp"
 #include "framework/sim/PairPipeline.hpp"
+#include "framework/sim/PressureControl.hpp"
 #include "framework/sim/ShearControl.hpp"
 
 namespace oobleck {
@@ -146,6 +147,7 @@ const Schema& Run::schema() {
     s.block("contacts", shared(contacts::PairPipeline::schema()), contacts::PairPipeline::schema().doc())
         .fallback("{}");
     s.block("shear_control", shared(ShearControl::schema()), ShearControl::schema().doc()).fallback("{}");
+    s.block("pressure_control", shared(PressureControl::schema()), PressureControl::schema().doc()).fallback("{}");
     return s;
   }();
   return s;
@@ -296,6 +298,28 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()), variant_(scenario.v
                               "stress.");
   } else {
     resolved_.remove("shear_control");  // its defaults mean nothing at an imposed rate
+  }
+  if (const auto& pressure = sim.domain().imposed_pressure()) {  // the box's height follows the pressure
+    const Units& u = sim.units();
+    const std::string given = "domain.pressure = " + std::to_string(u.to_si(*pressure, dim::stress)) + " " +
+                              u.label(dim::stress);
+    if (sim.has_lattice())
+      throw InputError(given + " lets the box's height follow the particle pressure, which a lattice of fixed "
+                               "cells cannot: use it with a lattice-free medium (coupling_stokes_drag in place of "
+                               "fluid_lbm and coupling_nt; the paper's scenarios: --variant stokes_drag).");
+    if (sim.bodies().empty() || !sim.pair_slots().any())
+      throw InputError(given + " needs bodies and pair laws, whose pressure the box's height follows.");
+    if (!sim.domain().sheared())
+      throw InputError(given + " needs a shear (domain.shear_rate or domain.shear_stress): the control works in "
+                               "strain.");
+    auto control = std::make_unique<PressureControl>();
+    control->configure(top.block("pressure_control"), sim);
+    built.push_back(std::move(control));
+  } else if (top.given("pressure_control")) {
+    top.fail("pressure_control", "is given, but domain.pressure is not: it sets how the box's height follows an "
+                                 "imposed pressure.");
+  } else {
+    resolved_.remove("pressure_control");
   }
   // A lattice flow far past the speed of sound is no flow at all: refuse it.
   if (sim.has_lattice())

@@ -10,7 +10,7 @@ namespace oobleck {
 void Simulation::archive(StateArchive& a) {
   a.value("clock.step", clock_.step);
   a.value("clock.substeps", clock_.substeps);
-  if (domain_.imposed_stress()) {  // an imposed rate has no history, and its run a fixed length
+  if (domain_.imposed_stress() || domain_.imposed_pressure()) {  // an imposed rate and box have no history
     domain_.archive(a);
     a.value("clock.total_steps", clock_.total_steps);
   }

@@ -15,7 +15,7 @@ OOBLECK_REGISTER_MODULE("coupling_stokes_drag", CouplingStokesDrag);
 const Schema& CouplingStokesDrag::schema() {
   static const Schema s = [] {
     Schema s(
-        "Stokes drag and torque of isolated spheres against the imposed shear flow, for scenes without a lattice "
+        "Stokes drag and torque of isolated spheres against the imposed flow (the shear, and the box's dilation at an imposed pressure), for scenes without a lattice "
         "fluid. The viscosity is the fluid's (units.tau in lattice units, fluid.viscosity in SI).");
     return s;
   }();
@@ -51,7 +51,7 @@ void CouplingStokesDrag::run(Phase, Simulation& sim) {
   const Eigen::Vector3d fluid_rotation(0.0, 0.0, -0.5 * domain.shear_rate());
   for (std::size_t i = 0; i < b.size(); ++i) {
     const double a = b.equivalent_radius(static_cast<int>(i));
-    const Eigen::Vector3d flow(domain.shear_velocity(b.position[i].y()), 0.0, 0.0);
+    const Eigen::Vector3d flow = domain.imposed_flow(b.position[i]);
     b.force_fluid[i] = -6.0 * std::numbers::pi * eta_ * a * (b.velocity[i] - flow);
     b.torque_fluid[i] = -8.0 * std::numbers::pi * eta_ * a * a * a * (b.angular_velocity[i] - fluid_rotation);
   }
@@ -59,7 +59,7 @@ void CouplingStokesDrag::run(Phase, Simulation& sim) {
 
 std::string CouplingStokesDrag::describe(Phase) const {
   std::ostringstream s;
-  s << "Stokes drag and torque against the imposed shear, eta = " << eta_ << " (lattice)";
+  s << "Stokes drag and torque against the imposed flow, eta = " << eta_ << " (lattice)";
   return s.str();
 }
 

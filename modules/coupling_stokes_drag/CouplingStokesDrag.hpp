@@ -1,10 +1,11 @@
 #pragma once
 // coupling_stokes_drag: the cheap coupling for scenes without a resolved
 // fluid (DESIGN.md sec. 3). Each body feels the Stokes drag and torque of an
-// isolated sphere of its equivalent radius a against the imposed shear flow
-// u(x) = shear_rate (y - L_y/2) e_x, whose vorticity gives the fluid rotation
-// Omega = -shear_rate / 2 e_z (Happel & Brenner, Low Reynolds Number
-// Hydrodynamics, 1965, ch. 2):
+// isolated sphere of its equivalent radius a against the imposed flow
+// u(x) = shear_rate (y - L_y/2) e_x (+ dilation_rate (y - L_y/2) e_y in a box
+// whose height follows an imposed pressure, Domain::imposed_flow), whose
+// vorticity gives the fluid rotation Omega = -shear_rate / 2 e_z (Happel &
+// Brenner, Low Reynolds Number Hydrodynamics, 1965, ch. 2):
 //   F = -6 pi eta a (V - u(X)),   T = -8 pi eta a^3 (omega - Omega).
 // Through Lees-Edwards planes V and u(X) jump together, so F is continuous.
 // Explicit in time: the bodies' drag relaxation time m / (6 pi eta a) must

@@ -24,7 +24,8 @@ class ShapeClumps final : public Module {
   void configure(const ConfigNode& own, Simulation& sim) override;
   std::span<const Phase> phases() const override;
   void run(Phase phase, Simulation& sim) override;
-  Access access() const override { return {{"bodies.force", "bodies.fluid_load"}, {"bodies.pose"}}; }
+  /// domain.box: the box a pressure control sets, before the bodies are mapped back into it.
+  Access access() const override { return {{"bodies.force", "bodies.fluid_load", "domain.box"}, {"bodies.pose"}}; }
   std::string describe(Phase phase) const override;
 
  private:

@@ -5,6 +5,8 @@
 # and phi(Iv) = phi_m / (1 + Iv^1/2), at 24 viscous numbers from 1e-4 to 0.3,
 # 1 % Gaussian noise on mu and 0.001 on phi. The fit must return each
 # parameter within three of its standard errors, and phi_m within 0.003.
+# The same table as --pressure-imposed and an S-shaped synthetic flow curve
+# as --stress-imposed must be drawn (flow_curve.png) without changing the fits.
 # Usage: test_rheology_fit.sh SOURCE_DIR BINARY_DIR
 set -euo pipefail
 src=$1 bin=$2
@@ -25,7 +27,22 @@ with open(sys.argv[1], "w", newline="") as f:
         w.writerow([k, f"point={k}", True, mu * (1 + 0.01 * rng.standard_normal()), 0.01 * mu, iv, 0.0,
                     phi + 0.001 * rng.standard_normal(), 0.001, 3.5, 0.05, mu / iv, 0.0, 0.8, 0.01, 10.0])
 PY
-"$src/tools/rheology" "$out/synthetic.csv" --phi-m 0.6 > "$out/rheology.log"
+/usr/bin/python3 - "$out/stress.csv" <<'PY'
+import csv, sys
+import numpy as np
+with open(sys.argv[1], "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(["domain.shear_stress", "run", "complete", "sigma_tilde", "eta_r", "eta_r_err"])
+    for k, s in enumerate(np.logspace(-1, 2, 8)):
+        rate = s / (10 + 90 * s / (1 + s))  # thickens by a factor ten
+        w.writerow([s, f"stress={k}", True, s, s / rate, 0.05 * s / rate])
+PY
+rm -f "$out/flow_curve.png"
+"$src/tools/rheology" "$out/synthetic.csv" --phi-m 0.6 --pressure-imposed "$out/synthetic.csv" \
+    --stress-imposed "$out/stress.csv" > "$out/rheology.log"
+for figure in mu_of_Iv phi_of_Iv flow_curve; do
+  test -s "$out/$figure.png" || { echo "rheology: no $figure.png"; exit 1; }
+done
 /usr/bin/python3 - "$out/fits.json" <<'PY'
 import json, sys
 fits = json.load(open(sys.argv[1]))

@@ -1,6 +1,7 @@
 #include "framework/core/Domain.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -43,6 +44,10 @@ const Schema& Domain::schema() {
            "imposed shear stress sigma_xy of the suspension in place of an imposed rate: the rate follows it "
            "(the shear_control block says how); needs walls or lees_edwards on y")
         .above(0);
+    s.real("sigma_tilde", dim::none,
+           "imposed shear stress in units of the critical load's onset stress sigma_0 = F_CL / (6 pi R^2), in "
+           "place of shear_stress; needs domain.shear_rate, the rate the control starts from")
+        .above(0);
     s.real("pressure", dim::stress,
            "imposed particle pressure P = -tr(sigma_particle) / 3: the box's height along y follows it and the "
            "volume fraction is an output (the pressure_control block says how); lattice-free media only, with "
@@ -61,6 +66,13 @@ Domain Domain::from_config(const ConfigNode& node, double viscosity) {
   for (int a = 0; a < 3; ++a) names[static_cast<std::size_t>(a)] = faces.text(std::string(1, kAxes[a]));
   std::optional<double> stress;
   if (node.has("shear_stress")) stress = node.real("shear_stress");
+  if (node.has("sigma_tilde")) {
+    if (stress) node.fail("sigma_tilde", "and domain.shear_stress are both set; give the stress one way.");
+    if (!node.has("shear_rate"))
+      node.fail("sigma_tilde", "needs domain.shear_rate, the rate the control starts from: sigma_0, and so the "
+                               "stress, is known only once the bodies and the critical load are set up.");
+    stress = std::numeric_limits<double>::quiet_NaN();  // set_reduced_stress() gives it
+  }
   const double shear_rate = node.has("shear_rate") ? node.real("shear_rate") : stress ? *stress / viscosity : 0.0;
   if (stress && !(shear_rate > 0.0))
     node.fail("shear_rate", "= " + std::to_string(shear_rate) +
@@ -81,6 +93,7 @@ Domain Domain::from_config(const ConfigNode& node, double viscosity) {
                            std::to_string(kMostCells) + " a box may have.");
   Domain domain(cells, names, shear_rate, node.real("lees_edwards_offset"));
   domain.imposed_stress_ = stress;
+  if (node.has("sigma_tilde")) domain.reduced_stress_ = node.real("sigma_tilde");
   if (node.has("pressure")) {
     domain.imposed_pressure_ = node.real("pressure");
     if (!domain.face(1).periodic())
@@ -130,6 +143,10 @@ void Domain::set_shear_rate(double rate, double time) {
   strain_at_change_ = strain(time);
   changed_at_ = time;
   shear_rate_ = rate;
+}
+
+void Domain::set_onset_stress(double sigma_0) {
+  if (reduced_stress_) imposed_stress_ = *reduced_stress_ * sigma_0;
 }
 
 void Domain::set_height(double height, double time) {

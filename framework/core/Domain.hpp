@@ -58,6 +58,10 @@ class Domain {
   bool sheared() const { return shear_rate_ != 0.0; }
   /// The imposed shear stress sigma_xy the rate follows, when it is imposed (lattice units).
   const std::optional<double>& imposed_stress() const { return imposed_stress_; }
+  /// domain.sigma_tilde: the imposed stress over the onset stress sigma_0,
+  /// whose imposed_stress() is NaN until set_onset_stress() gives sigma_0.
+  const std::optional<double>& reduced_stress() const { return reduced_stress_; }
+  void set_onset_stress(double sigma_0);
   /// The imposed particle pressure the box's height follows, when it is imposed (lattice units).
   const std::optional<double>& imposed_pressure() const { return imposed_pressure_; }
   /// Sets the shear rate from lattice time `time` on (the shear control):
@@ -115,6 +119,7 @@ class Domain {
   double dilation_rate_ = 0.0;
   std::optional<double> imposed_stress_;
   std::optional<double> imposed_pressure_;
+  std::optional<double> reduced_stress_;
 };
 
 }  // namespace oobleck

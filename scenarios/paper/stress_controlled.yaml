@@ -13,6 +13,9 @@
 # Keys a sweep varies (tools/sweep --set KEY=v1,v2,...):
 #   domain.shear_stress                            the imposed stress; sigma_tilde = sigma / sigma_0,
 #                                                  sigma_0 = 0.33 Pa
+#   domain.sigma_tilde                             the same in units of sigma_0 (in place of
+#                                                  shear_stress: --set domain.sigma_tilde=100 on a
+#                                                  copy without it)
 #   domain.shear_rate                              where the rate starts: the rate expected at that
 #                                                  stress (a start near it shortens the transient)
 #   modules.shape_clumps.packing.volume_fraction   phi

@@ -145,3 +145,23 @@ TEST_CASE("the shear control neither runs away nor rings up over strain 10", "[p
   CHECK(bounded);
   CHECK(run.simulation().domain().strain(run.simulation().clock().time()) == Approx(10.0).epsilon(1e-3));
 }
+
+TEST_CASE("domain.sigma_tilde imposes sigma_tilde sigma_0, and is refused where sigma_0 is unknown",
+          "[unit][shear_control]") {
+  // The quick start's onset stress sigma_0 = F_CL / (6 pi R^2) (its units
+  // report): sigma_tilde = 10 must give the target of shear_stress = 10 sigma_0.
+  Run reduced = test::make_run("quickstart.yaml", {"domain.sigma_tilde=10"});
+  const Simulation& sim = reduced.simulation();
+  const auto& groups = sim.units().groups();
+  const auto onset = std::find_if(groups.begin(), groups.end(), [](const auto& g) { return g.name == "sigma_0"; });
+  REQUIRE(onset != groups.end());
+  Run direct = test::make_run("quickstart.yaml",
+                              {"domain.shear_stress=" + test::num(10.0 * onset->value) + " Pa"});
+  REQUIRE(sim.domain().imposed_stress());
+  CHECK(*sim.domain().imposed_stress() == Approx(*direct.simulation().domain().imposed_stress()).epsilon(1e-12));
+  CHECK_THROWS_WITH(test::make_run("quickstart.yaml", {"domain.sigma_tilde=10", "domain.shear_stress=1 Pa"}),
+                    Catch::Contains("sigma_tilde") && Catch::Contains("shear_stress"));
+  CHECK_THROWS_WITH(test::make_run("quickstart.yaml", {"domain.sigma_tilde=-1"}), Catch::Contains("sigma_tilde"));
+  CHECK_THROWS_WITH(Run(Scenario::from_file(test::scenario("quickstart.yaml"), {"domain.sigma_tilde=10"}, "coulomb")),
+                    Catch::Contains("sigma_tilde") && Catch::Contains("critical_load"));
+}

@@ -7,15 +7,13 @@
 # discontinuous shear thickening cannot be followed, since sigma(rate) is
 # multivalued there; at an imposed stress the rate is an output
 # (summary.json's rheology block: shear_rate, with eta_r, mu, Iv, Z, f).
-# The stress here, 2.76 Pa (sigma_tilde = 8.4), is the mean of base.yaml at
-# 30 /s, where this file starts its rate.
+# The stress is given in units of the onset stress sigma_0 = F_CL / (6 pi
+# R^2) = 0.33 Pa (domain.sigma_tilde; domain.shear_stress in its place gives
+# it in Pa): sigma_tilde = 8.4 (2.77 Pa) is the mean of base.yaml at 30 /s,
+# where this file starts its rate.
 #
 # Keys a sweep varies (tools/sweep --set KEY=v1,v2,...):
-#   domain.shear_stress                            the imposed stress; sigma_tilde = sigma / sigma_0,
-#                                                  sigma_0 = 0.33 Pa
-#   domain.sigma_tilde                             the same in units of sigma_0 (in place of
-#                                                  shear_stress: --set domain.sigma_tilde=100 on a
-#                                                  copy without it)
+#   domain.sigma_tilde                             the imposed stress over sigma_0
 #   domain.shear_rate                              where the rate starts: the rate expected at that
 #                                                  stress (a start near it shortens the transient)
 #   modules.shape_clumps.packing.volume_fraction   phi
@@ -23,7 +21,7 @@
 # run.strain counts the strain the varying rate accumulates; run.max_steps
 # Stokes-rescales from the starting rate, as base.yaml does from its rate.
 # Variants: lattice (as written), stokes_drag (no lattice), coulomb (no
-# critical load), as in base.yaml.
+# critical load, hence no sigma_0: the same stress in Pa), as in base.yaml.
 # Test: tests/regression/test_scenarios.cpp (a few steps of each variant);
 # the control itself: tests/physics/test_shear_control.cpp.
 name: paper_stress_controlled
@@ -36,7 +34,7 @@ fluid:
 domain:
   cells: [96, 64, 96]
   boundary: {x: periodic, y: lees_edwards, z: periodic}
-  shear_stress: 2.76 Pa
+  sigma_tilde: 8.4
   shear_rate: 30 /s
 shear_control: {gain: 0.25, relaxation: 0.02}
 run:
@@ -62,4 +60,4 @@ modules:
 variants:  # oobleck run FILE --variant NAME; tools/sweep --set variant=NAME,NAME
   lattice: {}  # the file as written
   stokes_drag: {modules: {fluid_lbm: null, coupling_nt: null, coupling_stokes_drag: {}}}
-  coulomb: {modules: {critical_load: null, coulomb: {}}}
+  coulomb: {modules: {critical_load: null, coulomb: {}}, domain: {sigma_tilde: null, shear_stress: 2.77 Pa}}  # no sigma_0: the stress in Pa

@@ -91,6 +91,30 @@ TEST_CASE("a suspension at the mean stress of a rate-imposed run returns its rat
   CHECK(std::abs(sigma_held.mean - sigma.mean) < 2.0 * std::hypot(sigma.error, sigma_held.error));
 }
 
+TEST_CASE("a dilute suspension at an imposed stress gives the eta_r of its rate-imposed run",
+          "[physics][shear_control][lbm]") {
+  // The quick-start box on the lattice at phi = 0.05 (six spheres, nearly
+  // Einstein's 1 + 2.5 phi): a stress-imposed run at the rate-imposed run's
+  // mean stress returns its rate and eta_r within two combined errors.
+  const std::vector<std::string> keys = {"modules.shape_clumps.packing.volume_fraction=0.05", "run={strain: 3}",
+                                         "modules.observers.discard_strain=1"};
+  Run imposed_rate = test::make_run("quickstart.yaml", keys);
+  imposed_rate.execute();
+  const Units& u = imposed_rate.simulation().units();
+  const BlockAverage sigma = rheology(imposed_rate, "sigma_shear"), eta_r = rheology(imposed_rate, "eta_r");
+  const double rate = imposed_rate.simulation().domain().shear_rate();
+  std::vector<std::string> stress_keys = keys;
+  stress_keys.push_back("domain.shear_stress=" + test::num(u.to_si(sigma.mean, dim::stress)) + " Pa");
+  Run imposed_stress = test::make_run("quickstart.yaml", stress_keys);
+  imposed_stress.execute();
+  const BlockAverage followed = rheology(imposed_stress, "shear_rate"), eta_r_followed = rheology(imposed_stress, "eta_r");
+  INFO("rate " << followed.mean << " +- " << followed.error << " against " << rate << "; eta_r " << eta_r_followed.mean
+               << " +- " << eta_r_followed.error << " against " << eta_r.mean << " +- " << eta_r.error);
+  CHECK(eta_r.mean == Approx(1.0 + 2.5 * 0.05).epsilon(0.05));  // dilute: near Einstein's
+  CHECK(std::abs(followed.mean - rate) < 2.0 * followed.error);
+  CHECK(std::abs(eta_r_followed.mean - eta_r.mean) < 2.0 * std::hypot(eta_r.error, eta_r_followed.error));
+}
+
 TEST_CASE("the shear control neither runs away nor rings up over strain 10", "[physics][shear_control][slow]") {
   // The quick-start suspension at sigma_tilde = sigma / sigma_0 about 100
   // and 1 (sigma_0 = 0.34 Pa), the rate started 30 % off the one it settles
@@ -164,4 +188,39 @@ TEST_CASE("domain.sigma_tilde imposes sigma_tilde sigma_0, and is refused where 
   CHECK_THROWS_WITH(test::make_run("quickstart.yaml", {"domain.sigma_tilde=-1"}), Catch::Contains("sigma_tilde"));
   CHECK_THROWS_WITH(Run(Scenario::from_file(test::scenario("quickstart.yaml"), {"domain.sigma_tilde=10"}, "coulomb")),
                     Catch::Contains("sigma_tilde") && Catch::Contains("critical_load"));
+}
+
+TEST_CASE("on the stable branch a stress-imposed run returns the rate of a rate-imposed one, below and above sigma_0",
+          "[physics][shear_control][stokes_drag][slow]") {
+  // The paper's system without the lattice (base.yaml and
+  // stress_controlled.yaml, variant stokes_drag) in a 48 x 32 x 48 um box
+  // (about 150 spheres) at phi = 0.56, mu_m = 0.5, strain 5 (steady from 1):
+  // at 1 /s, below the onset stress sigma_0, and at 30 /s, above it, a run
+  // at the rate-imposed run's mean sigma_tilde returns its rate and eta_r
+  // within two combined errors (the stable branch, Mari et al. 2015).
+  const std::string rate = GENERATE(std::string("1/s"), std::string("30/s"));
+  INFO("rate-imposed at " << rate);
+  const std::vector<std::string> box = {"domain.cells=[48, 32, 48]"};
+  std::vector<std::string> rate_keys = box;
+  rate_keys.push_back("domain.shear_rate=" + rate);
+  Run imposed_rate(Scenario::from_file(test::scenario("paper/base.yaml"), rate_keys, "stokes_drag"));
+  imposed_rate.execute();
+  const BlockAverage sigma = rheology(imposed_rate, "sigma_shear"), eta_r = rheology(imposed_rate, "eta_r");
+  const double imposed = imposed_rate.simulation().domain().shear_rate();
+  const Units& u = imposed_rate.simulation().units();
+  const auto onset = std::find_if(u.groups().begin(), u.groups().end(), [](const auto& g) { return g.name == "sigma_0"; });
+  REQUIRE(onset != u.groups().end());
+  const double sigma_0 = u.to_lattice(onset->value, dim::stress);
+  const BlockAverage sigma_tilde{sigma.mean / sigma_0, sigma.error / sigma_0, sigma.samples};
+  std::vector<std::string> stress_keys = rate_keys;
+  stress_keys.push_back("domain.sigma_tilde=" + test::num(sigma_tilde.mean));
+  Run imposed_stress(Scenario::from_file(test::scenario("paper/stress_controlled.yaml"), stress_keys, "stokes_drag"));
+  imposed_stress.execute();
+  const BlockAverage followed = rheology(imposed_stress, "shear_rate"), eta_r_followed = rheology(imposed_stress, "eta_r");
+  INFO("sigma_tilde " << sigma_tilde.mean << " +- " << sigma_tilde.error << "; rate " << followed.mean << " +- "
+                      << followed.error << " against " << imposed << "; eta_r " << eta_r_followed.mean << " +- "
+                      << eta_r_followed.error << " against " << eta_r.mean << " +- " << eta_r.error);
+  CHECK((rate == "1/s" ? sigma_tilde.mean < 1.0 : sigma_tilde.mean > 1.0));
+  CHECK(std::abs(followed.mean - imposed) < 2.0 * followed.error);
+  CHECK(std::abs(eta_r_followed.mean - eta_r.mean) < 2.0 * std::hypot(eta_r.error, eta_r_followed.error));
 }

@@ -151,6 +151,12 @@ void Units::report(std::string name, double value, std::optional<double> limit, 
   groups_.push_back({std::move(name), value, limit, std::move(meaning)});
 }
 
+const DimensionlessGroup* Units::group(std::string_view name) const {
+  for (const auto& g : groups_)
+    if (g.name == name) return &g;
+  return nullptr;
+}
+
 std::string Units::describe() const {
   std::ostringstream s;
   s.precision(4);

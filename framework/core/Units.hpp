@@ -83,6 +83,8 @@ class Units {
   /// Adds (or replaces) a group in the report.
   void report(std::string name, double value, std::optional<double> limit, std::string meaning);
   const std::vector<DimensionlessGroup>& groups() const { return groups_; }
+  /// The reported group of that name, or null.
+  const DimensionlessGroup* group(std::string_view name) const;
   /// Multi-line text for `oobleck check` and the log.
   std::string describe() const;
 

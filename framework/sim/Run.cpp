@@ -289,9 +289,8 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()), variant_(scenario.v
     built.push_back(std::move(pipeline));
   }
   if (const auto& reduced = sim.domain().reduced_stress()) {  // domain.sigma_tilde: sigma_0 is known now
-    const auto& groups = sim.units().groups();
-    const auto onset = std::find_if(groups.begin(), groups.end(), [](const auto& g) { return g.name == "sigma_0"; });
-    if (onset == groups.end())
+    const DimensionlessGroup* onset = sim.units().group("sigma_0");
+    if (!onset)
       top.block("domain").fail("sigma_tilde", "= " + std::to_string(*reduced) +
                                                   " is the stress over the critical load's onset stress sigma_0, but no module gives "
                              "sigma_0: add critical_load, or give domain.shear_stress.");

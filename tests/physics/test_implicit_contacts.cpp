@@ -292,11 +292,7 @@ TEST_CASE("implicit contacts give the dense frictional rheology of the explicit 
   // strain its stress bursts make it differ between runs by more than its
   // block-average error; bench/README.md compares whole runs of the paper's
   // system.
-  const auto steady = [](const Run& run, const std::string& column) {
-    const Timeseries& ts = run.simulation().timeseries();
-    const std::vector<double>& v = ts.find(column)->values;
-    return block_average(std::span<const double>(v).subspan(std::min(ts.steady_row(), v.size())));
-  };
+  using test::steady;
   const auto point = [&](const std::vector<std::string>& overrides) {
     Run run = test::make_run("validation/shear_thickening.yaml", overrides);
     run.execute();

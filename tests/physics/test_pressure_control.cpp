@@ -23,18 +23,8 @@ using namespace oobleck;
 
 namespace {
 
-BlockAverage rheology(const Run& run, const std::string& symbol) {
-  const Timeseries& ts = run.simulation().timeseries();
-  for (const auto& c : ts.columns())
-    if (c.symbol == symbol) return block_average(std::span<const double>(c.values).subspan(ts.steady_row()));
-  FAIL("no column with the short name " << symbol);
-  return {};
-}
-
 /// The quick-start suspension without the lattice (coupling_stokes_drag).
-Run lattice_free(const std::vector<std::string>& keys) {
-  return Run(Scenario::from_file(test::scenario("quickstart.yaml"), keys, "stokes_drag"));
-}
+Run lattice_free(const std::vector<std::string>& keys) { return test::make_run("quickstart.yaml", keys, "stokes_drag"); }
 
 template <class T>
 bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
@@ -78,8 +68,8 @@ TEST_CASE("a pressure-imposed suspension holds its pressure, and a volume-impose
   Run imposed_pressure = lattice_free(pressure_keys);
   imposed_pressure.execute();
   const Units& u = imposed_pressure.simulation().units();
-  const BlockAverage phi = rheology(imposed_pressure, "phi"), P = rheology(imposed_pressure, "P");
-  const BlockAverage mu = rheology(imposed_pressure, "mu");
+  const BlockAverage phi = test::steady(imposed_pressure, "phi"), P = test::steady(imposed_pressure, "P");
+  const BlockAverage mu = test::steady(imposed_pressure, "mu");
   const double target = u.to_lattice(40.0, dim::stress);
   INFO("phi " << phi.mean << " +- " << phi.error << "; P " << P.mean << " +- " << P.error << " against " << target);
   CHECK(phi.mean > 0.41);  // it did compress
@@ -89,7 +79,7 @@ TEST_CASE("a pressure-imposed suspension holds its pressure, and a volume-impose
   volume_keys.push_back("modules.shape_clumps.packing.volume_fraction=" + std::to_string(phi.mean));
   Run imposed_volume = lattice_free(volume_keys);
   imposed_volume.execute();
-  const BlockAverage P_volume = rheology(imposed_volume, "P"), mu_volume = rheology(imposed_volume, "mu");
+  const BlockAverage P_volume = test::steady(imposed_volume, "P"), mu_volume = test::steady(imposed_volume, "mu");
   INFO("volume imposed: P " << P_volume.mean << " +- " << P_volume.error << ", mu " << mu_volume.mean << " +- "
                             << mu_volume.error << " against " << mu.mean << " +- " << mu.error);
   CHECK(std::abs(P_volume.mean - P.mean) < 2.0 * std::hypot(P.error, P_volume.error));
@@ -136,7 +126,7 @@ TEST_CASE("a pressure-imposed run restarts bit for bit", "[restart][pressure_con
 TEST_CASE("bad pressure-control settings are refused naming the key", "[unit][pressure_control]") {
   const auto refused = [](const std::vector<std::string>& keys, const std::string& variant) {
     try {
-      Run run(Scenario::from_file(test::scenario("quickstart.yaml"), keys, variant));
+      test::make_run("quickstart.yaml", keys, variant);
     } catch (const InputError& e) {
       return std::string(e.what());
     }

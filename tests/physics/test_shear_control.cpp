@@ -16,22 +16,7 @@
 
 using namespace oobleck;
 
-namespace {
-
-/// Steady mean and block-averaged error of the column with short name `symbol`.
-BlockAverage rheology(const Run& run, const std::string& symbol) {
-  const Timeseries& ts = run.simulation().timeseries();
-  for (const auto& c : ts.columns())
-    if (c.symbol == symbol) return block_average(std::span<const double>(c.values).subspan(ts.steady_row()));
-  FAIL("no column with the short name " << symbol);
-  return {};
-}
-
-Run lattice_free(const std::vector<std::string>& keys) {
-  return Run(Scenario::from_file(test::scenario("quickstart.yaml"), keys, "stokes_drag"));
-}
-
-}  // namespace
+using test::steady;
 
 TEST_CASE("the image offset and the strain stay continuous when the shear rate changes", "[unit][shear_control]") {
   Domain d({16, 8, 4}, {"periodic", "lees_edwards", "periodic"}, 1e-3, 2.0);
@@ -70,18 +55,18 @@ TEST_CASE("a suspension at the mean stress of a rate-imposed run returns its rat
   // The quick-start suspension (phi = 0.40, sigma / sigma_0 ~ 100, friction
   // active) without the lattice, to strain 4 (steady from strain 1).
   const std::vector<std::string> keys = {"run={strain: 4}", "modules.observers.discard_strain=1"};
-  Run imposed_rate = lattice_free(keys);
+  Run imposed_rate = test::make_run("quickstart.yaml", keys, "stokes_drag");
   imposed_rate.execute();
   const Units& u = imposed_rate.simulation().units();
-  const BlockAverage sigma = rheology(imposed_rate, "sigma_shear"), eta_r = rheology(imposed_rate, "eta_r");
+  const BlockAverage sigma = steady(imposed_rate, "sigma_shear"), eta_r = steady(imposed_rate, "eta_r");
   const double rate = imposed_rate.simulation().domain().shear_rate();
 
   std::vector<std::string> stress_keys = keys;
   stress_keys.push_back("domain.shear_stress=" + std::to_string(u.to_si(sigma.mean, dim::stress)) + " Pa");
-  Run imposed_stress = lattice_free(stress_keys);
+  Run imposed_stress = test::make_run("quickstart.yaml", stress_keys, "stokes_drag");
   imposed_stress.execute();
-  const BlockAverage followed = rheology(imposed_stress, "shear_rate"), eta_r_followed = rheology(imposed_stress, "eta_r");
-  const BlockAverage sigma_held = rheology(imposed_stress, "sigma_shear");
+  const BlockAverage followed = steady(imposed_stress, "shear_rate"), eta_r_followed = steady(imposed_stress, "eta_r");
+  const BlockAverage sigma_held = steady(imposed_stress, "sigma_shear");
   INFO("rate " << followed.mean << " +- " << followed.error << " against " << rate);
   INFO("eta_r " << eta_r_followed.mean << " +- " << eta_r_followed.error << " against " << eta_r.mean << " +- "
                 << eta_r.error);
@@ -101,13 +86,13 @@ TEST_CASE("a dilute suspension at an imposed stress gives the eta_r of its rate-
   Run imposed_rate = test::make_run("quickstart.yaml", keys);
   imposed_rate.execute();
   const Units& u = imposed_rate.simulation().units();
-  const BlockAverage sigma = rheology(imposed_rate, "sigma_shear"), eta_r = rheology(imposed_rate, "eta_r");
+  const BlockAverage sigma = steady(imposed_rate, "sigma_shear"), eta_r = steady(imposed_rate, "eta_r");
   const double rate = imposed_rate.simulation().domain().shear_rate();
   std::vector<std::string> stress_keys = keys;
   stress_keys.push_back("domain.shear_stress=" + test::num(u.to_si(sigma.mean, dim::stress)) + " Pa");
   Run imposed_stress = test::make_run("quickstart.yaml", stress_keys);
   imposed_stress.execute();
-  const BlockAverage followed = rheology(imposed_stress, "shear_rate"), eta_r_followed = rheology(imposed_stress, "eta_r");
+  const BlockAverage followed = steady(imposed_stress, "shear_rate"), eta_r_followed = steady(imposed_stress, "eta_r");
   INFO("rate " << followed.mean << " +- " << followed.error << " against " << rate << "; eta_r " << eta_r_followed.mean
                << " +- " << eta_r_followed.error << " against " << eta_r.mean << " +- " << eta_r.error);
   CHECK(eta_r.mean == Approx(1.0 + 2.5 * 0.05).epsilon(0.05));  // dilute: near Einstein's
@@ -176,17 +161,14 @@ TEST_CASE("domain.sigma_tilde imposes sigma_tilde sigma_0, and is refused where 
   // report): sigma_tilde = 10 must give the target of shear_stress = 10 sigma_0.
   Run reduced = test::make_run("quickstart.yaml", {"domain.sigma_tilde=10"});
   const Simulation& sim = reduced.simulation();
-  const auto& groups = sim.units().groups();
-  const auto onset = std::find_if(groups.begin(), groups.end(), [](const auto& g) { return g.name == "sigma_0"; });
-  REQUIRE(onset != groups.end());
-  Run direct = test::make_run("quickstart.yaml",
-                              {"domain.shear_stress=" + test::num(10.0 * onset->value) + " Pa"});
+  const double sigma_0 = sim.units().to_si(test::onset_stress(reduced), dim::stress);
+  Run direct = test::make_run("quickstart.yaml", {"domain.shear_stress=" + test::num(10.0 * sigma_0) + " Pa"});
   REQUIRE(sim.domain().imposed_stress());
   CHECK(*sim.domain().imposed_stress() == Approx(*direct.simulation().domain().imposed_stress()).epsilon(1e-12));
   CHECK_THROWS_WITH(test::make_run("quickstart.yaml", {"domain.sigma_tilde=10", "domain.shear_stress=1 Pa"}),
                     Catch::Contains("sigma_tilde") && Catch::Contains("shear_stress"));
   CHECK_THROWS_WITH(test::make_run("quickstart.yaml", {"domain.sigma_tilde=-1"}), Catch::Contains("sigma_tilde"));
-  CHECK_THROWS_WITH(Run(Scenario::from_file(test::scenario("quickstart.yaml"), {"domain.sigma_tilde=10"}, "coulomb")),
+  CHECK_THROWS_WITH(test::make_run("quickstart.yaml", {"domain.sigma_tilde=10"}, "coulomb"),
                     Catch::Contains("sigma_tilde") && Catch::Contains("critical_load"));
 }
 
@@ -203,20 +185,17 @@ TEST_CASE("on the stable branch a stress-imposed run returns the rate of a rate-
   const std::vector<std::string> box = {"domain.cells=[48, 32, 48]"};
   std::vector<std::string> rate_keys = box;
   rate_keys.push_back("domain.shear_rate=" + rate);
-  Run imposed_rate(Scenario::from_file(test::scenario("paper/base.yaml"), rate_keys, "stokes_drag"));
+  Run imposed_rate = test::make_run("paper/base.yaml", rate_keys, "stokes_drag");
   imposed_rate.execute();
-  const BlockAverage sigma = rheology(imposed_rate, "sigma_shear"), eta_r = rheology(imposed_rate, "eta_r");
+  const BlockAverage sigma = steady(imposed_rate, "sigma_shear"), eta_r = steady(imposed_rate, "eta_r");
   const double imposed = imposed_rate.simulation().domain().shear_rate();
-  const Units& u = imposed_rate.simulation().units();
-  const auto onset = std::find_if(u.groups().begin(), u.groups().end(), [](const auto& g) { return g.name == "sigma_0"; });
-  REQUIRE(onset != u.groups().end());
-  const double sigma_0 = u.to_lattice(onset->value, dim::stress);
+  const double sigma_0 = test::onset_stress(imposed_rate);
   const BlockAverage sigma_tilde{sigma.mean / sigma_0, sigma.error / sigma_0, sigma.samples};
   std::vector<std::string> stress_keys = rate_keys;
   stress_keys.push_back("domain.sigma_tilde=" + test::num(sigma_tilde.mean));
-  Run imposed_stress(Scenario::from_file(test::scenario("paper/stress_controlled.yaml"), stress_keys, "stokes_drag"));
+  Run imposed_stress = test::make_run("paper/stress_controlled.yaml", stress_keys, "stokes_drag");
   imposed_stress.execute();
-  const BlockAverage followed = rheology(imposed_stress, "shear_rate"), eta_r_followed = rheology(imposed_stress, "eta_r");
+  const BlockAverage followed = steady(imposed_stress, "shear_rate"), eta_r_followed = steady(imposed_stress, "eta_r");
   INFO("sigma_tilde " << sigma_tilde.mean << " +- " << sigma_tilde.error << "; rate " << followed.mean << " +- "
                       << followed.error << " against " << imposed << "; eta_r " << eta_r_followed.mean << " +- "
                       << eta_r_followed.error << " against " << eta_r.mean << " +- " << eta_r.error);

@@ -23,19 +23,10 @@ namespace {
 
 const std::string kScene = "validation/shear_thickening.yaml";
 
-/// Steady-state mean and error of a column, as summary.json reports it.
-BlockAverage steady(const Run& run, const std::string& column) {
-  const Timeseries& ts = run.simulation().timeseries();
-  const std::vector<double>& v = ts.find(column)->values;
-  const std::size_t first = std::min(ts.steady_row(), v.size());
-  return block_average(std::span<const double>(v).subspan(first));
-}
+using test::steady;
 
 double sigma_0_si(const Run& run) {
-  for (const auto& g : run.simulation().units().groups())
-    if (g.name == "sigma_0") return g.value;
-  FAIL("no sigma_0 in the units report");
-  return 0.0;
+  return run.simulation().units().to_si(test::onset_stress(run), dim::stress);
 }
 
 struct Point {

@@ -18,8 +18,26 @@ std::filesystem::path source_dir() { return OOBLECK_SOURCE_DIR; }
 std::filesystem::path binary_dir() { return OOBLECK_BINARY_DIR; }
 std::filesystem::path scenario(const std::string& relative) { return source_dir() / "scenarios" / relative; }
 
-Run make_run(const std::string& scenario_relative, const std::vector<std::string>& overrides) {
-  return Run(Scenario::from_file(scenario(scenario_relative), overrides));
+Run make_run(const std::string& scenario_relative, const std::vector<std::string>& overrides,
+             const std::string& variant) {
+  return Run(Scenario::from_file(scenario(scenario_relative), overrides, variant));
+}
+
+BlockAverage steady(const Run& run, const std::string& column) {
+  const Timeseries& ts = run.simulation().timeseries();
+  for (const auto& c : ts.columns())
+    if (c.name == column || c.symbol == column) {
+      const std::span<const double> v(c.values);
+      return block_average(v.subspan(std::min(ts.steady_row(), v.size())));
+    }
+  throw std::invalid_argument("no time-series column named " + column);
+}
+
+double onset_stress(const Run& run) {
+  const Units& u = run.simulation().units();
+  const DimensionlessGroup* onset = u.group("sigma_0");
+  if (!onset) throw std::invalid_argument("no sigma_0 in the units report");
+  return u.to_lattice(onset->value, dim::stress);
 }
 
 Run make_run_text(const std::string& yaml, const std::vector<std::string>& overrides) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/core/BlockAverage.hpp"
 #include "framework/sim/Run.hpp"
 
 namespace oobleck::test {
@@ -16,10 +17,17 @@ std::filesystem::path source_dir();
 std::filesystem::path binary_dir();
 std::filesystem::path scenario(const std::string& relative);  // scenarios/<relative>
 
-/// A Run of a shipped scenario with --set style overrides.
-Run make_run(const std::string& scenario_relative, const std::vector<std::string>& overrides = {});
+/// A Run of a shipped scenario with --set style overrides, as its `variant` if one is named.
+Run make_run(const std::string& scenario_relative, const std::vector<std::string>& overrides = {},
+             const std::string& variant = "");
 /// A Run from inline YAML (lattice units unless the text says otherwise).
 Run make_run_text(const std::string& yaml, const std::vector<std::string>& overrides = {});
+
+/// Steady-state mean and block-averaged error of the time-series column whose
+/// name or short name (symbol) is `column`, as summary.json reports it.
+BlockAverage steady(const Run& run, const std::string& column);
+/// The critical load's onset stress sigma_0 from the units report, in lattice units.
+double onset_stress(const Run& run);
 
 /// The steady-state criterion of run_to_steady for a lattice precision
 /// ("double" or "float"): float's populations stop changing at its rounding.

@@ -141,6 +141,14 @@ void StateArchive::bytes(std::string_view name, void* data, std::size_t size) {
   cursor_ += size;
 }
 
+bool StateArchive::next_is(std::string_view name) const {
+  std::size_t cursor = cursor_;
+  if (cursor + sizeof(std::uint32_t) > data_.size()) return false;
+  const auto length = read_number<std::uint32_t>(data_, cursor);
+  if (cursor + length > data_.size()) return false;
+  return std::string_view(data_.data() + cursor, length) == prefix_ + std::string(name);
+}
+
 void StateArchive::text(std::string_view name, std::string& s) {
   std::vector<char> chars(s.begin(), s.end());
   vector(name, chars);

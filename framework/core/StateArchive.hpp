@@ -55,6 +55,9 @@ class StateArchive {
   void block(std::string_view name, void* data, std::size_t size) { bytes(name, data, size); }
   /// A string.
   void text(std::string_view name, std::string& s);
+  /// Loading: whether the next record is `name` (in the current scope), for
+  /// records a later version adds (a time-series column).
+  bool next_is(std::string_view name) const;
 
   /// Prefix for the names of the following records ("bodies."), for messages.
   void scope(std::string prefix) { prefix_ = std::move(prefix); }

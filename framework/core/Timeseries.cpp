@@ -47,7 +47,13 @@ std::size_t Timeseries::steady_row() const {
 void Timeseries::archive(StateArchive& a) {
   a.scope("timeseries.");
   a.vector("step", steps_);
-  for (auto& c : columns_) a.vector(c.name, c.values);
+  for (auto& c : columns_) {
+    // a column this version adds to a checkpoint's: unrecorded (NaN) in the restored rows
+    if (a.loading() && !a.next_is(c.name))
+      c.values.assign(steps_.size(), std::numeric_limits<double>::quiet_NaN());
+    else
+      a.vector(c.name, c.values);
+  }
   a.scope("");
 }
 

@@ -55,7 +55,9 @@ class Timeseries {
   /// Index of the first row at or after steady_start().
   std::size_t steady_row() const;
 
-  /// Saves or restores the rows recorded so far, column by column (checkpoints).
+  /// Saves or restores the rows recorded so far, column by column
+  /// (checkpoints). A column the checkpoint lacks (one a later version
+  /// observes) restores as NaN rows, so that a run resumes across it.
   void archive(StateArchive& archive);
 
  private:

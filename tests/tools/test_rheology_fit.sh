@@ -32,10 +32,11 @@ import csv, sys
 import numpy as np
 with open(sys.argv[1], "w", newline="") as f:
     w = csv.writer(f)
-    w.writerow(["domain.shear_stress", "run", "complete", "sigma_tilde", "eta_r", "eta_r_err"])
+    w.writerow(["domain.sigma_tilde", "run", "complete", "sigma_tilde", "sigma_tilde_err", "eta_r", "eta_r_err",
+                "shear_rate", "shear_rate_err"])
     for k, s in enumerate(np.logspace(-1, 2, 8)):
         rate = s / (10 + 90 * s / (1 + s))  # thickens by a factor ten
-        w.writerow([s, f"stress={k}", True, s, s / rate, 0.05 * s / rate])
+        w.writerow([s, f"stress={k}", True, s, 0.05 * s, s / rate, 0.05 * s / rate, rate, 0.05 * rate])
 PY
 rm -f "$out/flow_curve.png"
 "$src/tools/rheology" "$out/synthetic.csv" --phi-m 0.6 --pressure-imposed "$out/synthetic.csv" \

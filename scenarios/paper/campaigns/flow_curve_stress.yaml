@@ -9,6 +9,11 @@
 # 48 x 32 x 48 um box (about 150 spheres) to strain 5, every run starting
 # at 10 /s (the Stokes rescaling's reference), a few minutes each on one
 # core.
+# Measured: every sigma_tilde >= 1 jams this medium at phi = 0.56 (the rate
+# falls to 1 % of its start and the run stops with its checkpoint, the
+# control's jam check): phi lies above its frictional jamming point at
+# mu_m = 1. Only sigma_tilde = 0.3 completes; s_curve_stress.yaml runs
+# phi = 0.55 (docs/reproduction.md, "Flow curves at imposed stress").
 #   tools/sweep --campaign scenarios/paper/campaigns/flow_curve_stress.yaml --commit
 #   tools/rheology docs/reproduction/flow_curve_rate/flow_curve_rate.csv \
 #       --stress-imposed docs/reproduction/flow_curve_stress/flow_curve_stress.csv

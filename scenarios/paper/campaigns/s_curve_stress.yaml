@@ -10,6 +10,9 @@
 # 48 x 32 x 48 um box (about 150 spheres) to strain 5, every run starting
 # at 10 /s (the Stokes rescaling's reference), a few minutes each on one
 # core.
+# Measured: sigma_tilde = 20 jams the box (the rate falls to 1 % of its
+# start by strain 2.8 and the run stops with its checkpoint); the others
+# complete (docs/reproduction.md, "Flow curves at imposed stress").
 #   tools/sweep --campaign scenarios/paper/campaigns/s_curve_stress.yaml --commit
 #   tools/rheology docs/reproduction/s_curve_rate/s_curve_rate.csv \
 #       --stress-imposed docs/reproduction/s_curve_stress/s_curve_stress.csv

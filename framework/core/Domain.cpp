@@ -71,7 +71,7 @@ Domain Domain::from_config(const ConfigNode& node, double viscosity) {
     if (!node.has("shear_rate"))
       node.fail("sigma_tilde", "needs domain.shear_rate, the rate the control starts from: sigma_0, and so the "
                                "stress, is known only once the bodies and the critical load are set up.");
-    stress = std::numeric_limits<double>::quiet_NaN();  // set_reduced_stress() gives it
+    stress = std::numeric_limits<double>::quiet_NaN();  // set_onset_stress() gives it
   }
   const double shear_rate = node.has("shear_rate") ? node.real("shear_rate") : stress ? *stress / viscosity : 0.0;
   if (stress && !(shear_rate > 0.0))
@@ -211,7 +211,8 @@ std::string Domain::describe() const {
   std::ostringstream s;
   s << "  box " << cells_[0] << " x " << cells_[1] << " x " << cells_[2]
     << " cells; faces x: " << face(0).name() << ", y: " << face(1).name() << ", z: " << face(2).name();
-  if (imposed_pressure_) s << "; particle pressure " << *imposed_pressure_ << " (lattice) imposed, the height following it";
+  if (imposed_pressure_)
+    s << "; particle pressure " << *imposed_pressure_ << " (lattice) imposed, the height following it";
   if (imposed_stress_)
     s << "; shear stress " << *imposed_stress_ << " (lattice) imposed, the rate starting at " << shear_rate_ << " /dt";
   else if (sheared())

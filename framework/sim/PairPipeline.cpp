@@ -103,7 +103,7 @@ void PairPipeline::archive(StateArchive& archive) {
   }
 }
 
-double PairPipeline::explicit_friction_substeps(const bodies::Bodies& b, double stiffness_fraction) const {
+double PairPipeline::explicit_friction_substeps(const bodies::Bodies& b) const {
   // the lightest pair: two of the lightest free bodies, m_red = m_min / 2
   // (a free body against a prescribed one has m_red = m_free)
   double lightest = kInfinity;
@@ -111,13 +111,12 @@ double PairPipeline::explicit_friction_substeps(const bodies::Bodies& b, double 
     if (!b.prescribed[k]) lightest = std::min(lightest, b.mass[k]);
   PairState pair;
   pair.reduced_mass = lightest / 2.0;
-  return 1.0 / (stiffness_fraction * tangential_->stable_interval(pair));
+  return 1.0 / (stiffness_fraction_ * tangential_->stable_interval(pair));
 }
 
-bool PairPipeline::friction_in_solve(const std::string& choice, const bodies::Bodies& b,
-                                     double stiffness_fraction) {
+bool PairPipeline::friction_in_solve(const std::string& choice, const bodies::Bodies& b) {
   if (choice != "auto") return choice == "true";
-  explicit_friction_substeps_ = explicit_friction_substeps(b, stiffness_fraction);
+  explicit_friction_substeps_ = explicit_friction_substeps(b);
   return explicit_friction_substeps_ > kAutoFrictionSubsteps;
 }
 
@@ -133,9 +132,10 @@ void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
   if (sim.bodies().empty()) throw InputError("modules: pair laws are set, but the scenario has no bodies.");
   implicit_ = own.text("integration") == "implicit";
   moving_height_ = sim.domain().imposed_pressure().has_value();
+  stiffness_fraction_ = own.real("stiffness_fraction");
   tangential_ = slots.tangential.get();
   implicit_friction_ = implicit_ && tangential_ && tangential_->linearized() &&
-                       friction_in_solve(own.text("implicit_friction"), sim.bodies(), own.real("stiffness_fraction"));
+                       friction_in_solve(own.text("implicit_friction"), sim.bodies());
   // The implicit solve takes the laws that give their response (friction
   // only with implicit_friction); every other law keeps its stable interval
   // as a bound.
@@ -160,7 +160,6 @@ void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
     own.fail("substeps",
              "= " + std::to_string(substeps_) + " is above max_substeps = " + std::to_string(max_substeps_) + ".");
   gap_fraction_ = own.real("gap_fraction");
-  stiffness_fraction_ = own.real("stiffness_fraction");
   friction_fraction_ = own.real("friction_fraction");
   fail_on_overlap_ = own.text("overlap") == "fail";
   tolerance_ = own.real("tolerance");

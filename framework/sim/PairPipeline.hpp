@@ -96,9 +96,9 @@ class PairPipeline final : public Module {
   void count_substeps(Simulation& sim);
   /// Sub-steps per fluid step the tangential law's stable interval asks for
   /// on the lightest pair of free bodies: 1 / (stiffness_fraction t_law).
-  double explicit_friction_substeps(const bodies::Bodies& b, double stiffness_fraction) const;
+  double explicit_friction_substeps(const bodies::Bodies& b) const;
   /// implicit_friction's choice (auto|true|false) resolved on these bodies.
-  bool friction_in_solve(const std::string& choice, const bodies::Bodies& b, double stiffness_fraction);
+  bool friction_in_solve(const std::string& choice, const bodies::Bodies& b);
   /// All slots on a batch of pairs at their states; the lubrication law
   /// with `lubrication_dt` (skipped if it is implicit and that is negative),
   /// the tangential law only if `tangential`.

@@ -292,8 +292,9 @@ Run::Run(const Scenario& scenario) : name_(scenario.name()), variant_(scenario.v
     const DimensionlessGroup* onset = sim.units().group("sigma_0");
     if (!onset)
       top.block("domain").fail("sigma_tilde", "= " + std::to_string(*reduced) +
-                                                  " is the stress over the critical load's onset stress sigma_0, but no module gives "
-                             "sigma_0: add critical_load, or give domain.shear_stress.");
+                                                  " is the stress over the critical load's onset stress sigma_0, "
+                                                  "but no module gives sigma_0: add critical_load, or give "
+                                                  "domain.shear_stress.");
     sim.domain().set_onset_stress(sim.units().to_lattice(onset->value, dim::stress));
   }
   if (sim.domain().imposed_stress()) {  // the rate follows the stress

@@ -15,7 +15,8 @@ OOBLECK_REGISTER_MODULE("coupling_stokes_drag", CouplingStokesDrag);
 const Schema& CouplingStokesDrag::schema() {
   static const Schema s = [] {
     Schema s(
-        "Stokes drag and torque of isolated spheres against the imposed flow (the shear, and the box's dilation at an imposed pressure), for scenes without a lattice "
+        "Stokes drag and torque of isolated spheres against the imposed flow (the shear, and the box's dilation at "
+        "an imposed pressure), for scenes without a lattice "
         "fluid. The viscosity is the fluid's (units.tau in lattice units, fluid.viscosity in SI).");
     return s;
   }();

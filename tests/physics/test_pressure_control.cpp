@@ -24,7 +24,9 @@ using namespace oobleck;
 namespace {
 
 /// The quick-start suspension without the lattice (coupling_stokes_drag).
-Run lattice_free(const std::vector<std::string>& keys) { return test::make_run("quickstart.yaml", keys, "stokes_drag"); }
+Run lattice_free(const std::vector<std::string>& keys) {
+  return test::make_run("quickstart.yaml", keys, "stokes_drag");
+}
 
 template <class T>
 bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {

@@ -1,5 +1,8 @@
 # Catch2 test suite. The default run (ctest -LE slow) covers everything but
-# the long validations tagged [slow], which run with: ctest -L slow
+# the long validations tagged [slow], which run with: ctest -L slow. Tests
+# tagged [heavy] (label heavy) are in the default run but not under the
+# sanitizers (tools/sanitize): physics validations that take minutes there
+# and step code that shorter tests also step.
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -67,23 +70,30 @@ add_dependencies(oobleck_tests oobleck probe_plugin clash_plugin abi_mismatch_pl
 # by the tests that set their own thread count). The ThreadSanitizer build
 # (tools/sanitize thread) runs every test on 2.
 set(OOBLECK_TEST_THREADS 1 CACHE STRING "OpenMP threads of each test")
-catch_discover_tests(oobleck_tests TEST_SPEC "~[slow]" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
+catch_discover_tests(oobleck_tests TEST_SPEC "~[slow]~[heavy]" PROPERTIES ENVIRONMENT
+                     "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
+catch_discover_tests(oobleck_tests TEST_SPEC "[heavy]~[slow]" PROPERTIES LABELS heavy ENVIRONMENT
+                     "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
 catch_discover_tests(oobleck_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " PROPERTIES LABELS slow ENVIRONMENT
                      "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
 
 # The Python tools end to end, each a script given the source and build
 # folders; its runs take one OpenMP thread each.
+# A label after the script (heavy) goes to the test's LABELS.
 function(tool_test name script)
   add_test(NAME "tools: ${name}" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/${script} ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties("tools: ${name}" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}")
+  set_tests_properties("tools: ${name}" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${OOBLECK_TEST_THREADS}"
+                       LABELS "${ARGN}")
 endfunction()
 tool_test("a sweep collects its runs and tools/rheology draws the paper's figures" test_sweep.sh)
-tool_test("compare gives each observable's verdict between variants" test_compare.sh)
+tool_test("compare gives each observable's verdict between variants" test_compare.sh heavy)
 tool_test("a campaign records its runs' summaries and resumes from them without rerunning" test_campaign.sh)
 tool_test("rheology recovers the paper's mu(Iv) and phi(Iv) parameters from a noisy synthetic table"
           test_rheology_fit.sh)
 tool_test("speed_accuracy charts error against wall time" test_speed_accuracy.sh)
 add_test(NAME "tools: bench_ab alternates builds and reports each phase's median and range"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_ab.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties("tools: bench_ab alternates builds and reports each phase's median and range" PROPERTIES
+                     LABELS heavy)
 add_test(NAME "install: the installed tree runs, builds a plugin out of tree with find_package(oobleck), and packs as a DEB"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_install.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})

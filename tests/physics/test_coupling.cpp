@@ -116,7 +116,7 @@ TEST_CASE("drag in a simple cubic array matches Zick and Homsy for every operato
   }
 }
 
-TEST_CASE("the recommended coupling stays within 3% of Zick and Homsy at a second resolution", "[physics][coupling]") {
+TEST_CASE("the recommended coupling stays within 3% of Zick and Homsy at a second resolution", "[physics][coupling][heavy]") {
   for (const auto& [phi, reference] : {std::pair{0.027, 2.008}, std::pair{0.125, 4.292}}) {
     const double K = drag_coefficient(32, phi, "SC1", "B1");
     INFO("32^3, phi = " << phi << ": K = " << K << " vs " << reference);
@@ -143,7 +143,7 @@ TEST_CASE("B2 weighting converges towards Zick and Homsy with resolution", "[phy
   }
 }
 
-TEST_CASE("a sphere rotating in a periodic array feels the torque of Hofmann et al.", "[physics][coupling]") {
+TEST_CASE("a sphere rotating in a periodic array feels the torque of Hofmann et al.", "[physics][coupling][heavy]") {
   const double a = 6.0, L = 24.0, omega = 1e-4, tau = 1.0, eta = (tau - 0.5) / 3.0;
   const double phi = 4.0 / 3.0 * std::numbers::pi * a * a * a / (L * L * L);
   const double expected =

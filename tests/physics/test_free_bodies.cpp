@@ -53,7 +53,7 @@ TEST_CASE("a sphere crosses a Lees-Edwards plane without a kick", "[physics][cou
   CHECK(std::abs(b.velocity[0].y() - 1.55e-3) < 1e-4);  // still settling upwards at its terminal speed
 }
 
-TEST_CASE("a sphere settles at the hindered Stokes speed of a periodic array", "[physics][coupling]") {
+TEST_CASE("a sphere settles at the hindered Stokes speed of a periodic array", "[physics][coupling][heavy]") {
   const int N = 32;
   const double a = 4.0, F = 0.03, tau = 1.0, eta = (tau - 0.5) / 3.0;
   const double V = 4.0 / 3.0 * std::numbers::pi * a * a * a, cell = N * N * N, phi = V / cell;

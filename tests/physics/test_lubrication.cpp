@@ -173,7 +173,7 @@ void check_squeeze(Run& run, double smallest, double largest, double tolerance) 
 
 }  // namespace
 
-TEST_CASE("two spheres squeezed together feel the exact resistance near contact", "[physics][lubrication]") {
+TEST_CASE("two spheres squeezed together feel the exact resistance near contact", "[physics][lubrication][heavy]") {
   // The last part of two_sphere_squeeze.yaml, from h = a to h = 0.01a, in a
   // narrower box (64 x 40 x 40: periodic images add about 1 % at h = a).
   // Measured: -4.3 % to +4.6 % (Brenner 1961; Jeffrey & Onishi 1984).

@@ -59,7 +59,7 @@ TEST_CASE("a box whose height changes keeps its image offset, its strain and the
 }
 
 TEST_CASE("a pressure-imposed suspension holds its pressure, and a volume-imposed one at its phi gives P and mu",
-          "[physics][pressure_control][stokes_drag]") {
+          "[physics][pressure_control][stokes_drag][heavy]") {
   // The quick-start suspension (from phi = 0.40, sigma_tilde ~ 100) without
   // the lattice at P = 40 Pa, to strain 6 (steady from strain 2): it
   // compresses to about phi = 0.44. The same suspension packed at that mean
@@ -86,6 +86,40 @@ TEST_CASE("a pressure-imposed suspension holds its pressure, and a volume-impose
                             << mu_volume.error << " against " << mu.mean << " +- " << mu.error);
   CHECK(std::abs(P_volume.mean - P.mean) < 2.0 * std::hypot(P.error, P_volume.error));
   CHECK(std::abs(mu_volume.mean - mu.mean) < 2.0 * std::hypot(mu.error, mu_volume.error));
+}
+
+TEST_CASE("the pressure control neither runs away nor rings up over strain 10",
+          "[physics][pressure_control][stokes_drag][slow]") {
+  // The quick-start suspension without the lattice at sigma_tilde about 100
+  // (6000 /s) and about 1 (70 /s), each at a pressure that compresses it
+  // from phi = 0.40, to 0.44 and 0.47. Stable: from strain 2 on, phi stays
+  // within 0.05 of its mean and P averages to its target within 10 %; the
+  // spread of phi within each unit of strain does not grow: its least-
+  // squares trend over strains 1 to 10 adds less than its median.
+  const auto [pressure, rate] = GENERATE(table<double, std::string>({{40.0, "6000 /s"}, {0.5, "70 /s"}}));
+  INFO("P = " << pressure << " Pa at " << rate);
+  Run run = lattice_free({"domain.pressure=" + test::num(pressure) + " Pa", "domain.shear_rate=" + rate,
+                          "run={strain: 10, max_steps: 10000}", "modules.observers.every=10",
+                          "modules.observers.discard_strain=2"});
+  run.execute();
+  const Timeseries& ts = run.simulation().timeseries();
+  const auto& phi = ts.find("volume_fraction")->values;
+  std::vector<double> strain;  // at the imposed rate, strain = rate t
+  for (long step : ts.steps()) strain.push_back(run.simulation().domain().strain(static_cast<double>(step)));
+  const test::Ringing spread = test::ringing(strain, phi, 1, 10);
+  REQUIRE(spread.fewest_samples > 10);
+  const BlockAverage phi_mean = test::steady(run, "phi"), P = test::steady(run, "P");
+  const double target = run.simulation().units().to_lattice(pressure, dim::stress);
+  INFO("phi " << phi_mean.mean << " +- " << phi_mean.error << ", spread per unit strain: median " << spread.median
+              << ", trend " << spread.trend << "; P " << P.mean << " +- " << P.error << " against " << target);
+  CHECK(phi_mean.mean > 0.41);  // it did compress
+  CHECK(spread.trend < spread.median);
+  CHECK(P.mean == Approx(target).epsilon(0.10));
+  bool bounded = true;
+  for (std::size_t k = 0; k < phi.size(); ++k)
+    bounded = bounded && (strain[k] < 2.0 || std::abs(phi[k] - phi_mean.mean) < 0.05);
+  CHECK(bounded);
+  CHECK(run.simulation().domain().strain(run.simulation().clock().time()) == Approx(10.0).epsilon(1e-3));
 }
 
 TEST_CASE("a pressure-imposed run restarts bit for bit", "[restart][pressure_control]") {

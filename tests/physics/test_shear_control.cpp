@@ -51,7 +51,7 @@ TEST_CASE("a Newtonian fluid at an imposed shear stress flows at sigma / eta", "
 }
 
 TEST_CASE("a suspension at the mean stress of a rate-imposed run returns its rate and eta_r",
-          "[physics][shear_control][stokes_drag]") {
+          "[physics][shear_control][stokes_drag][heavy]") {
   // The quick-start suspension (phi = 0.40, sigma / sigma_0 ~ 100, friction
   // active) without the lattice, to strain 4 (steady from strain 1).
   const std::vector<std::string> keys = {"run={strain: 4}", "modules.observers.discard_strain=1"};
@@ -77,7 +77,7 @@ TEST_CASE("a suspension at the mean stress of a rate-imposed run returns its rat
 }
 
 TEST_CASE("a dilute suspension at an imposed stress gives the eta_r of its rate-imposed run",
-          "[physics][shear_control][lbm]") {
+          "[physics][shear_control][lbm][heavy]") {
   // The quick-start box on the lattice at phi = 0.05 (six spheres, nearly
   // Einstein's 1 + 2.5 phi): a stress-imposed run at the rate-imposed run's
   // mean stress returns its rate and eta_r within two combined errors.
@@ -121,33 +121,17 @@ TEST_CASE("the shear control neither runs away nor rings up over strain 10", "[p
   const auto& rate = ts.find("shear_rate")->values;
   const auto& strain = ts.find("strain")->values;
   const auto& sigma = ts.find("stress_xy")->values;
-  std::vector<double> spreads;
+  std::vector<double> log_rate(rate.size());
+  std::transform(rate.begin(), rate.end(), log_rate.begin(), [](double r) { return std::log(r); });
   double log_sum = 0.0, sigma_sum = 0.0;
   int late = 0;
-  for (int unit = 1; unit < 10; ++unit) {
-    double sum = 0.0, squares = 0.0;
-    int n = 0;
-    for (std::size_t k = 0; k < rate.size(); ++k)
-      if (strain[k] >= unit && strain[k] < unit + 1) {
-        const double l = std::log(rate[k]);
-        sum += l, squares += l * l, ++n;
-        if (unit >= 2) log_sum += l, sigma_sum += sigma[k], ++late;
-      }
-    REQUIRE(n > 10);
-    spreads.push_back(std::sqrt(std::max(0.0, squares / n - (sum / n) * (sum / n))));
-  }
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t k = 0; k < spreads.size(); ++k) {
-    const double x = static_cast<double>(k);
-    sx += x, sy += spreads[k], sxx += x * x, sxy += x * spreads[k];
-  }
-  const double m = static_cast<double>(spreads.size());
-  const double trend = (m * sxy - sx * sy) / (m * sxx - sx * sx) * (m - 1.0);
-  std::vector<double> sorted = spreads;
-  std::sort(sorted.begin(), sorted.end());
-  const double median = sorted[sorted.size() / 2], mean_rate = std::exp(log_sum / late);
-  INFO("ln(rate) spread per unit strain: median " << median << ", trend over the run " << trend);
-  CHECK(trend < median);
+  for (std::size_t k = 0; k < rate.size(); ++k)
+    if (strain[k] >= 2.0) log_sum += log_rate[k], sigma_sum += sigma[k], ++late;
+  const test::Ringing spread = test::ringing(strain, log_rate, 1, 10);
+  REQUIRE(spread.fewest_samples > 10);
+  const double mean_rate = std::exp(log_sum / late);
+  INFO("ln(rate) spread per unit strain: median " << spread.median << ", trend over the run " << spread.trend);
+  CHECK(spread.trend < spread.median);
   CHECK(u.to_si(sigma_sum / late, dim::stress) == Approx(stress).epsilon(0.05));
   bool bounded = true;
   for (double r : rate) bounded = bounded && r > mean_rate / 3.0 && r < 3.0 * mean_rate;

@@ -4,10 +4,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "framework/fluid/Fields.hpp"
@@ -31,6 +33,30 @@ BlockAverage steady(const Run& run, const std::string& column) {
       return block_average(v.subspan(std::min(ts.steady_row(), v.size())));
     }
   throw std::invalid_argument("no time-series column named " + column);
+}
+
+Ringing ringing(const std::vector<double>& strain, const std::vector<double>& values, int from, int to) {
+  Ringing r;
+  r.fewest_samples = std::numeric_limits<int>::max();
+  std::vector<double> spreads;
+  for (int unit = from; unit < to; ++unit) {
+    double sum = 0.0, squares = 0.0;
+    int n = 0;
+    for (std::size_t k = 0; k < values.size(); ++k)
+      if (strain[k] >= unit && strain[k] < unit + 1) sum += values[k], squares += values[k] * values[k], ++n;
+    r.fewest_samples = std::min(r.fewest_samples, n);
+    spreads.push_back(n ? std::sqrt(std::max(0.0, squares / n - (sum / n) * (sum / n))) : 0.0);
+  }
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < spreads.size(); ++k) {
+    const double x = static_cast<double>(k);
+    sx += x, sy += spreads[k], sxx += x * x, sxy += x * spreads[k];
+  }
+  const double m = static_cast<double>(spreads.size());
+  r.trend = (m * sxy - sx * sy) / (m * sxx - sx * sx) * (m - 1.0);
+  std::sort(spreads.begin(), spreads.end());
+  r.median = spreads[spreads.size() / 2];
+  return r;
 }
 
 double onset_stress(const Run& run) {

@@ -26,6 +26,18 @@ Run make_run_text(const std::string& yaml, const std::vector<std::string>& overr
 /// Steady-state mean and block-averaged error of the time-series column whose
 /// name or short name (symbol) is `column`, as summary.json reports it.
 BlockAverage steady(const Run& run, const std::string& column);
+/// How a controlled quantity fluctuates over a run: the spread (standard
+/// deviation) of `values` within each unit of strain from `from` to `to`,
+/// their median, and the least-squares trend of the spreads over the whole
+/// run (the slope times the number of units less one). A ringing control
+/// grows its spread exponentially, so its trend exceeds its median; a
+/// stable one fluctuates about a constant spread.
+struct Ringing {
+  double median = 0.0, trend = 0.0;
+  int fewest_samples = 0;  // the fewest samples in one unit of strain
+};
+Ringing ringing(const std::vector<double>& strain, const std::vector<double>& values, int from, int to);
+
 /// The critical load's onset stress sigma_0 from the units report, in lattice units.
 double onset_stress(const Run& run);
 

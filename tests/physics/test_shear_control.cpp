@@ -9,6 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 #include "framework/core/BlockAverage.hpp"
 #include "framework/core/Domain.hpp"
@@ -195,4 +198,74 @@ TEST_CASE("on the stable branch a stress-imposed run returns the rate of a rate-
   CHECK(std::abs(followed.mean - imposed) <
         2.0 * std::hypot(followed.error, imposed * sigma_tilde.error / sigma_tilde.mean));
   CHECK(std::abs(eta_r_followed.mean - eta_r.mean) < 2.0 * std::hypot(eta_r.error, eta_r_followed.error));
+}
+
+TEST_CASE("at an imposed stress the flow curve of discontinuous thickening is S-shaped",
+          "[physics][shear_control][stokes_drag][slow]") {
+  // The lattice-free medium of the paper's system at phi = 0.56 with
+  // mu_m = 1 in a 64^3 um box (542 spheres), each run to strain 5 (steady
+  // from strain 1), as the campaigns s_curve_stress_64 and s_curve_rate_64
+  // run it (each run on two threads, about 45 min in all on two cores).
+  // Across the onset of friction, sigma_tilde = 0.3 .. 16, the rate that
+  // the imposed stress holds rises, falls over a range of stress by more
+  // than two combined standard errors, and rises again above it: the
+  // S-shaped flow curve of the critical-load model (Mari, Seto, Morris &
+  // Denn, PRE 91, 052302, 2015). Rate control at the two rates of that
+  // falling range cannot hold it: its stress does not rise as the rate
+  // falls. (At sigma_tilde = 32 this box jams.)
+#if defined(_OPENMP)
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(2);
+#endif
+  const std::vector<std::string> box = {"domain.cells=[64, 64, 64]", "modules.friction_luding.mu=1",
+                                        "modules.shape_clumps.packing.volume_fraction=0.56"};
+  const std::vector<double> stresses = {0.3, 1, 2, 4, 8, 16};
+  std::vector<BlockAverage> rates;
+  for (double sigma_tilde : stresses) {
+    std::vector<std::string> keys = box;
+    keys.push_back("domain.sigma_tilde=" + test::num(sigma_tilde));
+    keys.push_back("domain.shear_rate=10/s");
+    Run run = test::make_run("paper/stress_controlled.yaml", keys, "stokes_drag");
+    run.execute();
+    const Units& u = run.simulation().units();
+    const BlockAverage r = steady(run, "shear_rate");
+    rates.push_back({u.to_si(r.mean, dim::rate), u.to_si(r.error, dim::rate), r.samples});
+    UNSCOPED_INFO("sigma_tilde " << sigma_tilde << ": rate " << rates.back().mean << " +- " << rates.back().error
+                                 << " /s");
+  }
+  // the falling range: the pair k < m whose drop in rate is the most combined errors
+  std::size_t k = 0, m = 1;
+  double drop = -1e300;
+  for (std::size_t i = 0; i < rates.size(); ++i)
+    for (std::size_t j = i + 1; j < rates.size(); ++j) {
+      const double d = (rates[i].mean - rates[j].mean) / std::hypot(rates[i].error, rates[j].error);
+      if (d > drop) drop = d, k = i, m = j;
+    }
+  INFO("falling from sigma_tilde " << stresses[k] << " to " << stresses[m] << ": " << drop << " combined errors");
+  CHECK(drop > 2.0);
+  REQUIRE(k > 0);  // the lower branch: the rate rises up to the falling range
+  CHECK(rates[k].mean - rates[0].mean > 2.0 * std::hypot(rates[k].error, rates[0].error));
+  std::size_t slowest = 0;
+  for (std::size_t i = 1; i < rates.size(); ++i)
+    if (rates[i].mean < rates[slowest].mean) slowest = i;
+  const BlockAverage& top = rates.back();
+  CHECK(top.mean - rates[slowest].mean > 2.0 * std::hypot(top.error, rates[slowest].error));  // the upper branch
+
+  std::vector<BlockAverage> imposed;  // sigma_tilde at the rates of k and m
+  for (std::size_t at : {k, m}) {
+    std::vector<std::string> keys = box;
+    keys.push_back("domain.shear_rate=" + test::num(rates[at].mean) + "/s");
+    Run run = test::make_run("paper/base.yaml", keys, "stokes_drag");
+    run.execute();
+    const double sigma_0 = test::onset_stress(run);
+    const BlockAverage sigma = steady(run, "sigma_shear");
+    imposed.push_back({sigma.mean / sigma_0, sigma.error / sigma_0, sigma.samples});
+    UNSCOPED_INFO("rate " << rates[at].mean << " /s imposed: sigma_tilde " << imposed.back().mean << " +- "
+                          << imposed.back().error);
+  }
+  CHECK(imposed[1].mean - imposed[0].mean < 2.0 * std::hypot(imposed[0].error, imposed[1].error));
+  CHECK(stresses[m] - imposed[1].mean > 2.0 * imposed[1].error);
+#if defined(_OPENMP)
+  omp_set_num_threads(threads);
+#endif
 }

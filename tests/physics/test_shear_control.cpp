@@ -205,7 +205,7 @@ TEST_CASE("at an imposed stress the flow curve of discontinuous thickening is S-
   // The lattice-free medium of the paper's system at phi = 0.56 with
   // mu_m = 1 in a 64^3 um box (542 spheres), each run to strain 5 (steady
   // from strain 1), as the campaigns s_curve_stress_64 and s_curve_rate_64
-  // run it (each run on two threads, about 45 min in all on two cores).
+  // run it (each run on two threads; well over an hour on two cores).
   // Across the onset of friction, sigma_tilde = 0.3 .. 16, the rate that
   // the imposed stress holds rises, falls over a range of stress by more
   // than two combined standard errors, and rises again above it: the

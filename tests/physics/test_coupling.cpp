@@ -116,7 +116,8 @@ TEST_CASE("drag in a simple cubic array matches Zick and Homsy for every operato
   }
 }
 
-TEST_CASE("the recommended coupling stays within 3% of Zick and Homsy at a second resolution", "[physics][coupling][heavy]") {
+TEST_CASE("the recommended coupling stays within 3% of Zick and Homsy at a second resolution",
+          "[physics][coupling][heavy]") {
   for (const auto& [phi, reference] : {std::pair{0.027, 2.008}, std::pair{0.125, 4.292}}) {
     const double K = drag_coefficient(32, phi, "SC1", "B1");
     INFO("32^3, phi = " << phi << ": K = " << K << " vs " << reference);

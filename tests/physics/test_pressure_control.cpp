@@ -10,9 +10,6 @@
 
 #include <cmath>
 #include <cstring>
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
 
 #include "framework/core/BlockAverage.hpp"
 #include "framework/core/Domain.hpp"
@@ -123,10 +120,7 @@ TEST_CASE("the pressure control neither runs away nor rings up over strain 10",
 }
 
 TEST_CASE("a pressure-imposed run restarts bit for bit", "[restart][pressure_control]") {
-#if defined(_OPENMP)
-  const int threads = omp_get_max_threads();
-  omp_set_num_threads(2);
-#endif
+  const test::OpenMPThreads two(2);
   const std::vector<std::string> keys = {"run={steps: 400}", "output.checkpoint_every=0",
                                          "modules.observers.every=20", "domain.pressure=80 Pa"};
   Run straight = lattice_free(keys);
@@ -154,9 +148,6 @@ TEST_CASE("a pressure-imposed run restarts bit for bit", "[restart][pressure_con
     INFO(column.name);
     CHECK(same_bytes(column.values, b.timeseries().find(column.name)->values));
   }
-#if defined(_OPENMP)
-  omp_set_num_threads(threads);
-#endif
 }
 
 TEST_CASE("bad pressure-control settings are refused naming the key", "[unit][pressure_control]") {

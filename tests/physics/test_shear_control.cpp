@@ -9,9 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
+#include <limits>
 
 #include "framework/core/BlockAverage.hpp"
 #include "framework/core/Domain.hpp"
@@ -182,10 +180,8 @@ TEST_CASE("on the stable branch a stress-imposed run returns the rate of a rate-
   rate_keys.push_back("domain.shear_rate=" + rate);
   Run imposed_rate = test::make_run("paper/base.yaml", rate_keys, "stokes_drag");
   imposed_rate.execute();
-  const BlockAverage sigma = steady(imposed_rate, "sigma_shear"), eta_r = steady(imposed_rate, "eta_r");
+  const BlockAverage eta_r = steady(imposed_rate, "eta_r"), sigma_tilde = test::steady_sigma_tilde(imposed_rate);
   const double imposed = imposed_rate.simulation().domain().shear_rate();
-  const double sigma_0 = test::onset_stress(imposed_rate);
-  const BlockAverage sigma_tilde{sigma.mean / sigma_0, sigma.error / sigma_0, sigma.samples};
   std::vector<std::string> stress_keys = rate_keys;
   stress_keys.push_back("domain.sigma_tilde=" + test::num(sigma_tilde.mean));
   Run imposed_stress = test::make_run("paper/stress_controlled.yaml", stress_keys, "stokes_drag");
@@ -213,10 +209,7 @@ TEST_CASE("at an imposed stress the flow curve of discontinuous thickening is S-
   // Denn, PRE 91, 052302, 2015). Rate control at the two rates of that
   // falling range cannot hold it: its stress does not rise as the rate
   // falls. (At sigma_tilde = 32 this box jams.)
-#if defined(_OPENMP)
-  const int threads = omp_get_max_threads();
-  omp_set_num_threads(2);
-#endif
+  const test::OpenMPThreads two(2);
   const std::vector<std::string> box = {"domain.cells=[64, 64, 64]", "modules.friction_luding.mu=1",
                                         "modules.shape_clumps.packing.volume_fraction=0.56"};
   const std::vector<double> stresses = {0.3, 1, 2, 4, 8, 16};
@@ -235,7 +228,7 @@ TEST_CASE("at an imposed stress the flow curve of discontinuous thickening is S-
   }
   // the falling range: the pair k < m whose drop in rate is the most combined errors
   std::size_t k = 0, m = 1;
-  double drop = -1e300;
+  double drop = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < rates.size(); ++i)
     for (std::size_t j = i + 1; j < rates.size(); ++j) {
       const double d = (rates[i].mean - rates[j].mean) / std::hypot(rates[i].error, rates[j].error);
@@ -257,15 +250,10 @@ TEST_CASE("at an imposed stress the flow curve of discontinuous thickening is S-
     keys.push_back("domain.shear_rate=" + test::num(rates[at].mean) + "/s");
     Run run = test::make_run("paper/base.yaml", keys, "stokes_drag");
     run.execute();
-    const double sigma_0 = test::onset_stress(run);
-    const BlockAverage sigma = steady(run, "sigma_shear");
-    imposed.push_back({sigma.mean / sigma_0, sigma.error / sigma_0, sigma.samples});
+    imposed.push_back(test::steady_sigma_tilde(run));
     UNSCOPED_INFO("rate " << rates[at].mean << " /s imposed: sigma_tilde " << imposed.back().mean << " +- "
                           << imposed.back().error);
   }
   CHECK(imposed[1].mean - imposed[0].mean < 2.0 * std::hypot(imposed[0].error, imposed[1].error));
   CHECK(stresses[m] - imposed[1].mean > 2.0 * imposed[1].error);
-#if defined(_OPENMP)
-  omp_set_num_threads(threads);
-#endif
 }

@@ -45,7 +45,8 @@ double viscosity_error(int N, int nz, const std::string& precision) {
 
 }  // namespace
 
-TEST_CASE("the Taylor-Green decay gives the lattice viscosity and converges with second order", "[physics][lbm][heavy]") {
+TEST_CASE("the Taylor-Green decay gives the lattice viscosity and converges with second order",
+          "[physics][lbm][heavy]") {
   const std::string precision = GENERATE("double", "float");
   const double e16 = viscosity_error(16, 1, precision), e32 = viscosity_error(32, 1, precision),
                e64 = viscosity_error(64, 64, precision);

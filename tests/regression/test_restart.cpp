@@ -19,9 +19,6 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
 
 #include "tests/support/TestSupport.hpp"
 
@@ -42,10 +39,7 @@ TEST_CASE("a restarted run continues bit for bit", "[restart]") {
   // Two threads, so that the parallel sums must be reproducible too. With a
   // remap distance the coupling's covers date from earlier steps: the
   // checkpoint must bring back the poses they were mapped at.
-#if defined(_OPENMP)
-  const int threads = omp_get_max_threads();
-  omp_set_num_threads(2);
-#endif
+  const test::OpenMPThreads two(2);
   std::vector<std::string> kShort = ::kShort;
   const auto [remap, integration, precision, driven] = GENERATE(table<std::string, std::string, std::string, std::string>(
       {{"0 um", "explicit", "double", "rate"},
@@ -109,9 +103,6 @@ TEST_CASE("a restarted run continues bit for bit", "[restart]") {
   CHECK(a.timeseries().find("contacts")->values.back() > 0);
   const auto& engaged = a.contact_store().engaged;
   CHECK(std::count(engaged.begin(), engaged.end(), std::uint8_t{1}) > 0);  // friction springs
-#if defined(_OPENMP)
-  omp_set_num_threads(threads);
-#endif
 }
 
 TEST_CASE("a checkpoint of another scenario is refused before any step", "[restart]") {

@@ -3,6 +3,9 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -65,6 +68,20 @@ double onset_stress(const Run& run) {
   if (!onset) throw std::invalid_argument("no sigma_0 in the units report");
   return u.to_lattice(onset->value, dim::stress);
 }
+
+BlockAverage steady_sigma_tilde(const Run& run) {
+  const double sigma_0 = onset_stress(run);
+  const BlockAverage sigma = steady(run, "sigma_shear");
+  return {sigma.mean / sigma_0, sigma.error / sigma_0, sigma.samples};
+}
+
+#if defined(_OPENMP)
+OpenMPThreads::OpenMPThreads(int threads) : before_(omp_get_max_threads()) { omp_set_num_threads(threads); }
+OpenMPThreads::~OpenMPThreads() { omp_set_num_threads(before_); }
+#else
+OpenMPThreads::OpenMPThreads(int) {}
+OpenMPThreads::~OpenMPThreads() = default;
+#endif
 
 Run make_run_text(const std::string& yaml, const std::vector<std::string>& overrides) {
   return Run(Scenario::from_text(yaml, "test.yaml", overrides));

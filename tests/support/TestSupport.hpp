@@ -40,6 +40,22 @@ Ringing ringing(const std::vector<double>& strain, const std::vector<double>& va
 
 /// The critical load's onset stress sigma_0 from the units report, in lattice units.
 double onset_stress(const Run& run);
+/// The steady shear stress over sigma_0, sigma_tilde, with its error.
+BlockAverage steady_sigma_tilde(const Run& run);
+
+/// Sets the OpenMP thread count for its lifetime (tests whose parallel sums
+/// must be reproducible, or that want both cores), restoring it however the
+/// test ends; does nothing without OpenMP.
+class OpenMPThreads {
+ public:
+  explicit OpenMPThreads(int threads);
+  ~OpenMPThreads();
+  OpenMPThreads(const OpenMPThreads&) = delete;
+  OpenMPThreads& operator=(const OpenMPThreads&) = delete;
+
+ private:
+  int before_ = 1;
+};
 
 /// The steady-state criterion of run_to_steady for a lattice precision
 /// ("double" or "float"): float's populations stop changing at its rounding.

@@ -9,11 +9,9 @@
 #include <random>
 #include <stdexcept>
 #include <vector>
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
 
 #include "framework/fluid/SolidCoverage.hpp"
+#include "tests/support/TestSupport.hpp"
 
 using namespace oobleck::fluid;
 
@@ -53,14 +51,8 @@ std::vector<std::pair<std::int32_t, float>> content(const SolidCoverage& coverag
 /// Runs f on `threads` threads.
 template <class F>
 void on_threads(int threads, F&& f) {
-#if defined(_OPENMP)
-  const int before = omp_get_max_threads();
-  omp_set_num_threads(threads);
-#endif
+  const oobleck::test::OpenMPThreads scoped(threads);
   f();
-#if defined(_OPENMP)
-  omp_set_num_threads(before);
-#endif
 }
 
 void enter_all(SolidCoverage& coverage, const std::vector<std::vector<CellCover>>& covers, int threads) {

@@ -20,10 +20,13 @@ double critical_load(double ratio) {
 
 /// The contact keys of a strategy: "implicit" (the network solve,
 /// contacts.integration: implicit, friction explicit as in paper/base.yaml),
-/// "pairwise" (explicit contacts, each pair's lubrication by backward Euler)
-/// or "explicit" (all laws explicit).
+/// "newton" (the same with Newton's corrections to backward Euler in the
+/// gaps, contacts.newton_iterations), "pairwise" (explicit contacts, each
+/// pair's lubrication by backward Euler) or "explicit" (all laws explicit).
 std::string contacts_keys(const std::string& strategy) {
-  return strategy == "implicit" ? "integration: implicit, implicit_friction: false" : "integration: explicit";
+  if (strategy == "implicit") return "integration: implicit, implicit_friction: false";
+  if (strategy == "newton") return "integration: implicit, implicit_friction: false, newton_iterations: 30";
+  return "integration: explicit";
 }
 std::string lubrication_keys(const std::string& strategy) {
   return strategy == "pairwise" ? "{integration: implicit}" : "{integration: explicit}";
@@ -76,7 +79,10 @@ Cost costs(const Run& run) {
 
 /// Two spheres (a = 4, fixed and free) pressed together at `push` F_CL
 /// through lubrication into the repulsion layer, Stokes drag for damping:
-/// the scene of the stability test (tests/physics/test_contacts.cpp).
+/// the scene of the stability tests (tests/physics/test_contacts.cpp,
+/// test_implicit_contacts.cpp). The layer's overlap regularisation sits at
+/// 1e-4 d_c, where the layer gives up to 2.5e5 F_CL (at the default 0.01 d_c
+/// at most 2450 F_CL, below the table's last row).
 std::string pressed_pair(double push, const std::string& strategy, bool adaptive) {
   const double critical_load = 1e-2;
   return "units: {tau: 1.0}\n"
@@ -95,7 +101,7 @@ std::string pressed_pair(double push, const std::string& strategy, bool adaptive
          ", 0, 0]\n"
          "    bodies: [{position: [20, 12, 12], prescribed: true}, {position: [28.05, 12, 12]}]\n"
          "  coupling_stokes_drag: {}\n"
-         "  repulsion: {c0: 1.0e-3}\n"
+         "  repulsion: {c0: 1.0e-3, smallest_gap_relative: 1.0e-4}\n"
          "  lubrication: " +
          lubrication_keys(strategy) +
          "\n"
@@ -109,7 +115,7 @@ void stability_table() {
   std::printf("%-10s %-10s %-10s %14s %12s %12s\n", "F/F_CL", "strategy", "sub-steps", "outcome", "final gap",
               "most n_sub");
   for (double push : {1.0, 10.0, 100.0, 1000.0, 10000.0})
-    for (const char* strategy : {"explicit", "pairwise", "implicit"})
+    for (const char* strategy : {"explicit", "pairwise", "implicit", "newton"})
       for (bool adaptive : {true, false}) {
         Run run(Scenario::from_text(pressed_pair(push, strategy, adaptive), "bench-stability"));
         std::string outcome = "holds";
@@ -136,6 +142,10 @@ int bench_contacts(const ContactsBenchOptions& o) {
       "lubrication + repulsion (d_c = %.3f) + critical load + Luding friction; %d steps after %d of warm-up\n",
       kShearRate, kLayer, o.steps, 2 * o.steps);
   std::printf("%s\n", machine_line().c_str());
+  if (o.stability_only) {
+    stability_table();
+    return 0;
+  }
   std::printf("%-10s %-10s %8s %10s %12s %12s %8s %9s %14s %14s %12s %12s %10s\n", "sigma/s0", "strategy", "bodies",
               "pairs", "frictional", "substeps", "retaken", "CG iter.", "pairs/s", "body-subst/s", "ms/substep", "ms/step",
               "overlaps");

@@ -12,6 +12,7 @@ namespace oobleck::bench {
 
 struct ContactsBenchOptions {
   int steps = 10;
+  bool stability_only = false;  // only the stability table, which times nothing
 };
 
 int bench_contacts(const ContactsBenchOptions& options);

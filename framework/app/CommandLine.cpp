@@ -18,7 +18,8 @@ const char* const kUsage = R"(usage:
   oobleck bench fluid [--size 64,128] [--threads 1,2] [--stencil D3Q19|D3Q27]
                       [--collision trt|bgk] [--precision double|float] [--seconds S] [--rounds N]
   oobleck bench coupling [--rounds N] [--precision double|float]   the paper's system: fluid alone vs with bodies
-  oobleck bench contacts [--rounds STEPS]          pair laws and sub-steps of the paper's system
+  oobleck bench contacts [--rounds STEPS] [--stability]   pair laws and sub-steps of the paper's system
+                                                   (--stability: only where each strategy fails, untimed)
 exit status: 0 success, 1 the run failed, 2 bad input, 128 + N stopped by signal N (checkpoint written)
 )";
 
@@ -100,6 +101,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       cl.seconds = to_positive(a, value());
     else if (a == "--rounds")
       cl.rounds = to_int(a, value());
+    else if (a == "--stability")
+      cl.stability_only = true;
     else if (a == "--help" || a == "-h")
       cl.command = "help";  // `oobleck run --help`: the usage, whatever came before
     else if (a.rfind("--", 0) == 0)

@@ -21,6 +21,7 @@ struct CommandLine {
   std::optional<std::string> precision;  // bench --precision
   std::optional<double> seconds;         // bench --seconds
   std::optional<int> rounds;             // bench --rounds
+  bool stability_only = false;           // bench contacts --stability
 };
 
 /// Throws InputError on an unknown option or a missing value.

@@ -174,6 +174,7 @@ int bench(const CommandLine& cl) {
   if (target == "contacts") {
     bench::ContactsBenchOptions o;
     if (cl.rounds) o.steps = *cl.rounds;
+    o.stability_only = cl.stability_only;
     return bench::bench_contacts(o);
   }
   if (target != "fluid")

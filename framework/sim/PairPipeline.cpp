@@ -55,6 +55,19 @@ const Schema& PairPipeline::schema() {
                                 "more fails the run")
         .fallback("500")
         .at_least(1);
+    s.integer("newton_iterations",
+              "implicit: most Newton corrections of a sub-step's solve, each linearising the normal law and the "
+              "squeeze resistance about the gaps the last solve reached (each kept above a tenth of the last "
+              "linearisation gap), so that the step tends to backward Euler in the gaps; 0: the linearly implicit "
+              "step alone")
+        .fallback("0")
+        .at_least(0);
+    s.real("newton_tolerance", dim::none,
+           "implicit: the Newton corrections stop once no pair's reached gap differs from its linearisation gap "
+           "by more than this fraction of it")
+        .fallback("1e-3")
+        .above(0)
+        .below(1);
     s.boolean("warm_start",
               "implicit: start each solve from the last one's velocity changes scaled by the sub-step lengths' "
               "ratio (false: from zero)")
@@ -165,6 +178,8 @@ void PairPipeline::configure(const ConfigNode& own, Simulation& sim) {
   tolerance_ = own.real("tolerance");
   max_iterations_ = static_cast<int>(own.integer("max_iterations"));
   warm_start_ = own.boolean("warm_start");
+  newton_iterations_ = static_cast<int>(own.integer("newton_iterations"));
+  newton_tolerance_ = own.real("newton_tolerance");
   const double skin = own.has("skin") ? own.real("skin") : 0.5;
   list_ = std::make_unique<bodies::NeighbourList>(range_, skin);
   batches_.resize(static_cast<std::size_t>(thread_count()));
@@ -393,7 +408,9 @@ void PairPipeline::evaluate_network(Simulation& sim) {
   bodies::Bodies& b = sim.bodies();
   const std::size_t pairs = list_->pairs().size();
   network_.resize(pairs, b.size());
-  for (auto* v : {&normal_force_, &normal_stiffness_, &friction_normal_force_, &friction_resistance_}) v->resize(pairs);
+  for (auto* v : {&normal_force_, &normal_stiffness_, &friction_normal_force_, &friction_resistance_,
+                  &linearization_shift_, &squeeze_correction_})
+    v->resize(pairs);
   sticking_.resize(pairs);
   for (auto* v : {&normal_loads_, &friction_loads_}) v->resize(pairs);
   for (auto* v : {&force_, &torque_, &rhs_linear_, &rhs_angular_, &predicted_, &predicted_angular_})
@@ -417,6 +434,11 @@ void PairPipeline::evaluate_network(Simulation& sim) {
     solve_network(sim, dt);
     for (int round = 0; implicit_friction_ && round < kFrictionRounds && release_sliding(sim, dt) > 0; ++round)
       solve_network(sim, dt);
+    for (int newton = 0; newton < newton_iterations_ && relinearize(sim, dt) > 0; ++newton) {
+      solve_network(sim, dt);
+      for (int round = 0; implicit_friction_ && round < kFrictionRounds && release_sliding(sim, dt) > 0; ++round)
+        solve_network(sim, dt);
+    }
     double longest = longest_accepted(sim, dt);
     if (longest >= dt) {
       apply_network(sim, dt);
@@ -496,6 +518,8 @@ void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::pt
       normal_force_[p] = batch.normal_force[k];
       friction_normal_force_[p] = batch.friction_normal_force[k];
       normal_stiffness_[p] = slots.normal && slots.normal->linearized() ? slots.normal->stiffness(s) : 0.0;
+      linearization_shift_[p] = 0.0;
+      squeeze_correction_[p] = 0.0;
       // The normal load at h_0 - dt u_0: F(X_0 + dt V_0), so that the solve's
       // response to dV gives the load at h_0 - dt u_1 (as the spring's trial does).
       const double increment = std::max(-normal_force_[p], dt * normal_stiffness_[p] * s.approach_speed());
@@ -564,6 +588,86 @@ void PairPipeline::solve_network(Simulation& sim, double dt) {
   }
 }
 
+long PairPipeline::relinearize(Simulation& sim, double dt) {
+  const PairSlots& slots = sim.pair_slots();
+  ContactStore& store = sim.contact_store();
+  const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
+  const std::span<ImplicitNetwork::Link> links = network_.links();
+  const bool normal_law = slots.normal && slots.normal->linearized();
+  const bool squeeze_law = slots.lubrication && slots.lubrication->linearized();
+  long moved = 0;
+#pragma omp parallel for schedule(static) reduction(+ : moved)
+  for (std::ptrdiff_t start = 0; start < n; start += static_cast<std::ptrdiff_t>(kBatch)) {
+    Batch& batch = batches_[static_cast<std::size_t>(thread_id())];
+    const auto f = static_cast<std::size_t>(start);
+    const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - start));
+    const std::span<PairState> states(batch.state.data(), count);
+    solved_states(sim.bodies(), f, states);
+    // The pairs whose reached gap h_1 = h_0 - dt u_1 left their linearisation
+    // gap g: each moves g to h_1, but by at most 9/10 of the way to contact.
+    std::array<std::size_t, kBatch> which{};
+    std::size_t m = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t p = f + k;
+      const double h0 = states_[p].gap, g = h0 - linearization_shift_[p];
+      if (!(h0 > 0.0)) continue;
+      const double reached = std::max(h0 - dt * states[k].approach_speed(), kGapFloor * g);
+      if (std::min(reached, g) >= range_ || std::abs(reached - g) <= newton_tolerance_ * g) continue;
+      which[m] = p;
+      states[m] = states_[p];  // the sub-step's starting velocities, at the new gap
+      states[m].gap = reached;
+      ++m;
+    }
+    if (m == 0) continue;
+    moved += static_cast<long>(m);
+    const std::span<const PairState> moved_states(states.data(), m);
+    const std::span<PairLoad> lubrication(batch.lubrication.data(), m), normal(batch.normal.data(), m);
+    std::fill(lubrication.begin(), lubrication.end(), PairLoad{});
+    std::fill(normal.begin(), normal.end(), PairLoad{});
+    std::fill_n(batch.normal_force.begin(), m, 0.0);
+    if (slots.lubrication) slots.lubrication->evaluate(moved_states, 0.0, lubrication);
+    if (slots.normal) slots.normal->evaluate(moved_states, std::span<double>(batch.normal_force.data(), m), normal);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t p = which[k];
+      const PairState& s = moved_states[k];
+      const double shift = states_[p].gap - s.gap, u0 = s.approach_speed();
+      PairResponse r;
+      double correction = 0.0;
+      if (squeeze_law) {
+        r = slots.lubrication->response(s);
+        // Newton's term of the squeeze force R(h) u on h = h_0 - dt u:
+        // -dt u dR/dh = -shift dR/dh at the linearisation point (closing only,
+        // so that the matrix stays positive definite); dR/dh by a forward difference
+        PairState wider = s;
+        wider.gap = s.gap * (1.0 + kGapDifference);
+        const double slope = (slots.lubrication->response(wider).normal - r.normal) / (s.gap * kGapDifference);
+        correction = shift > 0.0 ? std::max(0.0, -slope * shift) : 0.0;
+      }
+      const double stiffness = normal_law ? slots.normal->stiffness(s) : 0.0;
+      linearization_shift_[p] = shift;
+      squeeze_correction_[p] = correction;
+      normal_loads_[p] = normal[k];
+      normal_force_[p] = batch.normal_force[k];
+      normal_stiffness_[p] = stiffness;
+      // the loads of the new linear model at the sub-step's starting velocities
+      const double increment = std::max(-normal_force_[p], dt * stiffness * u0 - stiffness * shift);
+      PairLoad& total = store.load[p];
+      const PairLoad& friction = friction_loads_[p];
+      total.force = lubrication[k].force + normal[k].force - increment * s.normal -
+                    correction * (u0 - shift / dt) * s.normal + friction.force;
+      total.torque_i = lubrication[k].torque_i + normal[k].torque_i + friction.torque_i;
+      total.torque_j = lubrication[k].torque_j + normal[k].torque_j + friction.torque_j;
+      ImplicitNetwork::Link& l = links[p];
+      l.normal_coefficient = r.normal + dt * stiffness + correction;
+      l.tangential_coefficient = r.tangential + (implicit_friction_ && sticking_[p] ? friction_resistance_[p] : 0.0);
+      l.rotation_ii = r.rotation_ii;
+      l.rotation_ij = r.rotation_ij;
+      l.rotation_jj = r.rotation_jj;
+    }
+  }
+  return moved;
+}
+
 double PairPipeline::longest_accepted(const Simulation& sim, double dt) const {
   const bodies::Bodies& b = sim.bodies();
   const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
@@ -596,16 +700,23 @@ void PairPipeline::apply_network(Simulation& sim, double dt) {
     solved_states(b, f, states);
     const std::span<PairLoad> lubrication(batch.lubrication.data(), count);
     std::fill(lubrication.begin(), lubrication.end(), PairLoad{});
+    // lubrication at the linearisation gaps (h_0 unless Newton moved them)
+    for (std::size_t k = 0; k < count; ++k) states[k].gap -= linearization_shift_[f + k];
     if (slots.lubrication) slots.lubrication->evaluate(states, 0.0, lubrication);
+    for (std::size_t k = 0; k < count; ++k) states[k].gap = states_[f + k].gap;
     if (implicit_friction_) advance_friction(sim, f, states, dt, batch);
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t p = f + k;
       const PairLoad& friction = implicit_friction_ ? batch.friction[k] : friction_loads_[p];
-      // the normal load at h_1 = h_0 - dt u_1, linearised; it never pulls
+      const double u = states[k].approach_speed();
+      // the normal load at h_1 = h_0 - dt u_1, linearised about the gap
+      // g = h_0 - shift; it never pulls
       const double increment =
-          std::max(-normal_force_[p], dt * normal_stiffness_[p] * states[k].approach_speed());
+          std::max(-normal_force_[p], dt * normal_stiffness_[p] * u - normal_stiffness_[p] * linearization_shift_[p]);
       PairLoad normal = normal_loads_[p];
       normal.force -= increment * states[k].normal;
+      if (squeeze_correction_[p] > 0.0)
+        lubrication[k].force -= squeeze_correction_[p] * (u - linearization_shift_[p] / dt) * states[k].normal;
       PairLoad& total = store.load[p];
       total.force = lubrication[k].force + normal.force + friction.force;
       total.torque_i = lubrication[k].torque_i + normal.torque_i + friction.torque_i;
@@ -797,6 +908,8 @@ std::string PairPipeline::describe(Phase phase) const {
     s << slots_text_;
     if (implicit_)
       s << "; implicit network, friction " << (implicit_friction_ ? "in the solve" : "explicit");
+    if (implicit_ && newton_iterations_ > 0)
+      s << "; up to " << newton_iterations_ << " Newton corrections of the gaps (tolerance " << newton_tolerance_ << ")";
     if (explicit_friction_substeps_ > 0.0)
       s << " (auto: the explicit friction spring would need " << std::ceil(explicit_friction_substeps_)
         << " sub-steps per fluid step)";

@@ -36,6 +36,24 @@
 //   advanced there too, and its stable interval bounds the sub-step.
 //   implicit_friction: auto (the default) solves for friction only where
 //   that bound would cost more sub-steps than the solve's re-solves.
+// newton_iterations (implicit): the step above linearises the normal law and
+//   the squeeze resistance R(h) at the starting gap h_0; for a pair driven
+//   hard into the layer the linear model is too weak at the gap it reaches,
+//   h_1 = h_0 - dt u_1, and the step closes the gap past contact. Each
+//   Newton correction linearises them again about g = h_1 (F_n(g) + k_n(g)
+//   (g - h), and R(g) u plus Newton's term -dt u_g dR/dh (u - u_g), u_g =
+//   (h_0 - g) / dt, kept only while closing so that the matrix stays
+//   positive definite) and solves again from the sub-step's start; g moves
+//   at most nine tenths of the way to contact per correction (kGapFloor, a
+//   fraction-to-boundary rule). The iterates then tend to the backward
+//   Euler step in the gaps, whose gaps stay positive because the layer's
+//   force diverges as the gap closes: for one pair the equation in h_1 is
+//   convex and decreasing, so after the first correction Newton's iterates
+//   lie on the near side of the root and climb to it. The shear and
+//   rotation resistances are taken at g too, without their derivative in h
+//   (they grow only as ln(1/h)); friction and the gate keep the sub-step's
+//   start. The corrections stop when no reached gap differs from its g by
+//   more than newton_tolerance of it.
 #include <memory>
 #include <vector>
 
@@ -75,6 +93,12 @@ class PairPipeline final : public Module {
   /// sub-steps (30 and 100 /s) the explicit spring is as fast or faster,
   /// the solve then releasing many sliding pairs (3 solves per sub-step).
   static constexpr double kAutoFrictionSubsteps = 8.0;
+  /// newton_iterations: a correction moves a pair's linearisation gap at most
+  /// this far towards contact, g_new >= kGapFloor g (a fraction-to-boundary
+  /// rule, as interior-point methods keep their iterates feasible).
+  static constexpr double kGapFloor = 0.1;
+  /// Relative step of the forward difference for the squeeze resistance's dR/dh.
+  static constexpr double kGapDifference = 1e-6;
   /// Scratch for one batch, one per thread.
   struct Batch {
     std::array<PairState, kBatch> state;
@@ -120,6 +144,10 @@ class PairPipeline final : public Module {
   void linearize(Simulation& sim, double dt, long& overlaps, std::ptrdiff_t& first_overlap);
   /// Solves for the velocities at the sub-step's end (predicted_, predicted_angular_).
   void solve_network(Simulation& sim, double dt);
+  /// newton_iterations: linearises the normal law and the squeeze resistance
+  /// of each pair whose reached gap left its linearisation gap afresh about
+  /// the reached gap (PairPipeline.hpp, integration); returns how many moved.
+  long relinearize(Simulation& sim, double dt);
   /// The longest sub-step over which no pair closes by more than gap_fraction
   /// of its gap at the solved velocities (infinity: no pair closes).
   double longest_accepted(const Simulation& sim, double dt) const;
@@ -162,6 +190,8 @@ class PairPipeline final : public Module {
   std::vector<PairLoad> normal_loads_, friction_loads_;  // per pair: the normal law's at h_0, friction's at V_0
   std::vector<double> normal_force_, normal_stiffness_, friction_normal_force_;  // per pair
   std::vector<double> friction_resistance_;  // per pair: the friction spring's -dF/dw_t in the solve
+  std::vector<double> linearization_shift_;  // per pair: h_0 - g, g the gap the normal laws are linearised about
+  std::vector<double> squeeze_correction_;   // per pair: Newton's -dt u dR/dh of the squeeze term at g
   std::vector<std::uint8_t> sticking_;       // per pair: in the solve as a sticking spring
   std::vector<Eigen::Vector3d> force_, torque_, rhs_linear_, rhs_angular_;  // per body
   std::vector<Eigen::Vector3d> predicted_angular_;  // per body: omega at the sub-step's end
@@ -172,6 +202,8 @@ class PairPipeline final : public Module {
   double tolerance_ = 1e-6;
   int max_iterations_ = 500;
   bool warm_start_ = true;
+  int newton_iterations_ = 0;
+  double newton_tolerance_ = 1e-3;
   double last_solve_dt_ = 0.0;  // 0 until the first solve
   double range_ = 0.0;
   bool adaptive_ = true, fail_on_overlap_ = true, capped_ = false;

@@ -8,6 +8,7 @@
 // of bad settings.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -92,6 +93,39 @@ TEST_CASE("implicit contacts hold a pair pressed at 10^4 F_CL with one sub-step 
   CHECK(force == Approx(100.0).epsilon(1e-6));
   CHECK(run.simulation().clock().substeps == 1);
   CHECK(run.simulation().contact_store().stats.overlaps == 0);
+}
+
+TEST_CASE("Newton-corrected implicit contacts stop a pair driven at 10^4 F_CL into the layer in one sub-step",
+          "[physics][contacts][implicit]") {
+  // The pair of the test above driven from a gap of 0.05 dx: it crosses the
+  // lubrication range and the layer at up to 0.02 dx per step, where the
+  // linearly implicit step, its squeeze resistance and layer linearised at
+  // the step's starting gap, closes the gap past contact (bench/README.md,
+  // "Where each strategy fails"). Newton's corrections (contacts.newton_iterations)
+  // make the step backward Euler in the gap, which keeps it positive: the
+  // pair comes to rest where the layer balances the push (1e-6 relative).
+  const std::string laws = "  lubrication: {}\n"
+                           "  critical_load: {force: 0.01}\n"
+                           "  friction_luding: {mu: 0.5, stiffness: 0.01}\n";
+  Run run = test::make_run_text(
+      pressed_pair(0.05, 100.0, "integration: implicit, adaptive: false, newton_iterations: 30", laws, "1.0e-4"));
+  double closest = 1.0;
+  for (int s = 0; s < 1500; ++s) {
+    run.step();
+    closest = std::min(closest, gap_of(run));
+  }
+  const double gap = gap_of(run), c0 = 1e-3, dc = 0.004;
+  const double force = c0 * (gap - dc) * (gap - dc) / (gap * dc * dc);
+  INFO("gap " << gap << ", closest " << closest);
+  CHECK(closest > 0.0);
+  CHECK(force == Approx(100.0).epsilon(1e-6));
+  CHECK(run.simulation().clock().substeps == 1);
+  CHECK(run.simulation().contact_store().stats.overlaps == 0);
+  // the same without the corrections overlaps
+  Run linear = test::make_run_text(
+      pressed_pair(0.05, 100.0, "integration: implicit, adaptive: false, overlap: count", laws, "1.0e-4"));
+  for (int s = 0; s < 1500; ++s) linear.step();
+  CHECK(linear.simulation().contact_store().stats.overlaps > 0);
 }
 
 TEST_CASE("implicit contacts follow the explicit lubricated squeeze within 1 %", "[physics][contacts][implicit]") {
@@ -231,34 +265,44 @@ TEST_CASE("implicit_friction auto solves for the spring only where its explicit 
 
 TEST_CASE("implicit contacts: action equals reaction and momentum is conserved", "[physics][contacts][implicit]") {
   // Three free spheres in a row squeezed together, no drag: the contact
-  // loads are internal, so the total momentum only changes by the external push.
-  Run run = test::make_run_text(
-      "units: {tau: 1.0}\n"
-      "domain: {cells: [48, 24, 24]}\n"
-      "run: {steps: 1}\n"
-      "contacts: {integration: implicit}\n"
-      "modules:\n"
-      "  shape_clumps:\n"
-      "    placement: list\n"
-      "    radius: 4\n"
-      "    bodies: [{position: [12, 12, 12], velocity: [1.0e-3, 0, 0]}, {position: [20.01, 12.3, 12]},\n"
-      "             {position: [28.02, 12, 12.2], velocity: [-1.0e-3, 1.0e-4, 0], angular_velocity: [0, 0, 1.0e-3]}]\n"
-      "  lubrication: {}\n"
-      "  repulsion: {c0: 1.0e-3}\n"
-      "  critical_load: {force: 1.0e-4}\n"
-      "  friction_luding: {mu: 0.5, stiffness: 0.05}\n");
-  const auto& b = run.simulation().bodies();
-  const Eigen::Vector3d before = b.momentum();
-  for (int s = 0; s < 300; ++s) run.step();
-  const Eigen::Vector3d after = b.momentum();
-  INFO("momentum before " << before.transpose() << ", after " << after.transpose());
-  CHECK((after - before).norm() <= 1e-14 * b.mass[0] * 1e-3 * 300);
-  auto& store = run.simulation().contact_store();
-  REQUIRE(store.size() >= 2);
-  for (std::size_t p = 0; p < store.size(); ++p) {
-    const auto& load = store.load[p];
-    CHECK((store.force_lubrication[p] + store.force_normal[p] + store.force_friction[p] - load.force).norm() <=
-          1e-15 * (1.0 + load.force.norm()));
+  // loads are internal, so the total momentum only changes by the external
+  // push; with and without Newton's corrections (which act in the first
+  // steps of the squeeze).
+  for (const char* contacts : {"{integration: implicit}", "{integration: implicit, newton_iterations: 10}"}) {
+    INFO("contacts: " << contacts);
+    Run run = test::make_run_text(
+        "units: {tau: 1.0}\n"
+        "domain: {cells: [48, 24, 24]}\n"
+        "run: {steps: 1}\n"
+        "contacts: " +
+        std::string(contacts) +
+        "\n"
+        "modules:\n"
+        "  shape_clumps:\n"
+        "    placement: list\n"
+        "    radius: 4\n"
+        "    bodies: [{position: [12, 12, 12], velocity: [1.0e-3, 0, 0]}, {position: [20.01, 12.3, 12]},\n"
+        "             {position: [28.02, 12, 12.2], velocity: [-1.0e-3, 1.0e-4, 0], angular_velocity: [0, 0, "
+        "1.0e-3]}]\n"
+        "  lubrication: {}\n"
+        "  repulsion: {c0: 1.0e-3}\n"
+        "  critical_load: {force: 1.0e-4}\n"
+        "  friction_luding: {mu: 0.5, stiffness: 0.05}\n");
+    const auto& b = run.simulation().bodies();
+    const Eigen::Vector3d before = b.momentum();
+    for (int s = 0; s < 300; ++s) run.step();
+    const Eigen::Vector3d after = b.momentum();
+    INFO("momentum before " << before.transpose() << ", after " << after.transpose());
+    CHECK((after - before).norm() <= 1e-14 * b.mass[0] * 1e-3 * 300);
+    auto& store = run.simulation().contact_store();
+    if (std::string(contacts).find("newton") != std::string::npos)
+      CHECK(store.stats.interval_solves > store.stats.interval_substeps);  // corrections were made
+    REQUIRE(store.size() >= 2);
+    for (std::size_t p = 0; p < store.size(); ++p) {
+      const auto& load = store.load[p];
+      CHECK((store.force_lubrication[p] + store.force_normal[p] + store.force_friction[p] - load.force).norm() <=
+            1e-15 * (1.0 + load.force.norm()));
+    }
   }
 }
 
@@ -274,6 +318,10 @@ TEST_CASE("bad implicit-contact settings are refused naming the key", "[unit][co
                     Catch::Contains("friction_fraction"));
   CHECK_THROWS_WITH(test::make_run_text(scene("integration: implicit, implicit_friction: maybe")),
                     Catch::Contains("implicit_friction"));
+  CHECK_THROWS_WITH(test::make_run_text(scene("integration: implicit, newton_iterations: -1")),
+                    Catch::Contains("newton_iterations"));
+  CHECK_THROWS_WITH(test::make_run_text(scene("integration: implicit, newton_tolerance: 0")),
+                    Catch::Contains("newton_tolerance"));
 }
 
 TEST_CASE("implicit contacts give the dense frictional rheology of the explicit strategy at fine sub-steps",

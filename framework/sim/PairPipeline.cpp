@@ -588,21 +588,30 @@ void PairPipeline::solve_network(Simulation& sim, double dt) {
   }
 }
 
+template <class PerBatch>
+long PairPipeline::over_solved_batches(const bodies::Bodies& b, PerBatch&& per_batch) {
+  const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
+  long total = 0;
+#pragma omp parallel for schedule(static) reduction(+ : total)
+  for (std::ptrdiff_t first = 0; first < n; first += static_cast<std::ptrdiff_t>(kBatch)) {
+    Batch& batch = batches_[static_cast<std::size_t>(thread_id())];
+    const auto f = static_cast<std::size_t>(first);
+    const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - first));
+    const std::span<PairState> states(batch.state.data(), count);
+    solved_states(b, f, states);
+    total += per_batch(batch, f, states);
+  }
+  return total;
+}
+
 long PairPipeline::relinearize(Simulation& sim, double dt) {
   const PairSlots& slots = sim.pair_slots();
   ContactStore& store = sim.contact_store();
-  const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
   const std::span<ImplicitNetwork::Link> links = network_.links();
   const bool normal_law = slots.normal && slots.normal->linearized();
   const bool squeeze_law = slots.lubrication && slots.lubrication->linearized();
-  long moved = 0;
-#pragma omp parallel for schedule(static) reduction(+ : moved)
-  for (std::ptrdiff_t start = 0; start < n; start += static_cast<std::ptrdiff_t>(kBatch)) {
-    Batch& batch = batches_[static_cast<std::size_t>(thread_id())];
-    const auto f = static_cast<std::size_t>(start);
-    const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - start));
-    const std::span<PairState> states(batch.state.data(), count);
-    solved_states(sim.bodies(), f, states);
+  return over_solved_batches(sim.bodies(), [&](Batch& batch, std::size_t f, std::span<PairState> states) {
+    const std::size_t count = states.size();
     // The pairs whose reached gap h_1 = h_0 - dt u_1 left their linearisation
     // gap g: each moves g to h_1, but by at most 9/10 of the way to contact.
     std::array<std::size_t, kBatch> which{};
@@ -618,8 +627,7 @@ long PairPipeline::relinearize(Simulation& sim, double dt) {
       states[m].gap = reached;
       ++m;
     }
-    if (m == 0) continue;
-    moved += static_cast<long>(m);
+    if (m == 0) return 0L;
     const std::span<const PairState> moved_states(states.data(), m);
     const std::span<PairLoad> lubrication(batch.lubrication.data(), m), normal(batch.normal.data(), m);
     std::fill(lubrication.begin(), lubrication.end(), PairLoad{});
@@ -664,8 +672,8 @@ long PairPipeline::relinearize(Simulation& sim, double dt) {
       l.rotation_ij = r.rotation_ij;
       l.rotation_jj = r.rotation_jj;
     }
-  }
-  return moved;
+    return static_cast<long>(m);
+  });
 }
 
 double PairPipeline::longest_accepted(const Simulation& sim, double dt) const {
@@ -690,14 +698,8 @@ void PairPipeline::apply_network(Simulation& sim, double dt) {
   const PairSlots& slots = sim.pair_slots();
   ContactStore& store = sim.contact_store();
   const bodies::Bodies& b = sim.bodies();
-  const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t first = 0; first < n; first += static_cast<std::ptrdiff_t>(kBatch)) {
-    Batch& batch = batches_[static_cast<std::size_t>(thread_id())];
-    const auto f = static_cast<std::size_t>(first);
-    const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - first));
-    const std::span<PairState> states(batch.state.data(), count);
-    solved_states(b, f, states);
+  over_solved_batches(b, [&](Batch& batch, std::size_t f, std::span<PairState> states) {
+    const std::size_t count = states.size();
     const std::span<PairLoad> lubrication(batch.lubrication.data(), count);
     std::fill(lubrication.begin(), lubrication.end(), PairLoad{});
     // lubrication at the linearisation gaps (h_0 unless Newton moved them)
@@ -725,7 +727,8 @@ void PairPipeline::apply_network(Simulation& sim, double dt) {
       store.force_normal[p] = normal.force;
       store.force_friction[p] = friction.force;
     }
-  }
+    return 0L;
+  });
   // The bodies' contact loads, kept for the next sub-step's plan.
   const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
 #pragma omp parallel for schedule(static)
@@ -759,17 +762,10 @@ void PairPipeline::solved_states(const bodies::Bodies& b, std::size_t first, std
 long PairPipeline::release_sliding(Simulation& sim, double dt) {
   const PairSlots& slots = sim.pair_slots();
   ContactStore& store = sim.contact_store();
-  const auto n = static_cast<std::ptrdiff_t>(list_->pairs().size());
   const std::span<ImplicitNetwork::Link> links = network_.links();
   constexpr std::uint8_t kReleased = 2;
-  long released = 0;
-#pragma omp parallel for schedule(static) reduction(+ : released)
-  for (std::ptrdiff_t start = 0; start < n; start += static_cast<std::ptrdiff_t>(kBatch)) {
-    Batch& batch = batches_[static_cast<std::size_t>(thread_id())];
-    const auto f = static_cast<std::size_t>(start);
-    const auto count = static_cast<std::size_t>(std::min<std::ptrdiff_t>(kBatch, n - start));
-    const std::span<PairState> states(batch.state.data(), count);
-    solved_states(sim.bodies(), f, states);
+  return over_solved_batches(sim.bodies(), [&](Batch& batch, std::size_t f, std::span<PairState> states) {
+    const std::size_t count = states.size();
     const PairHistories before = histories_before(store, f, count);
     long here = 0;
     for (std::size_t k = 0; k < count; ++k) {
@@ -777,8 +773,7 @@ long PairPipeline::release_sliding(Simulation& sim, double dt) {
       if (sticking_[p] && !slots.tangential->response(states[k], friction_normal_force_[p], before[k], dt).holds)
         sticking_[p] = kReleased, ++here;
     }
-    if (here == 0) continue;
-    released += here;
+    if (here == 0) return 0L;
     // a released pair's force at the solved velocities, held in the next solve
     advance_friction(sim, f, states, dt, batch);
     for (std::size_t k = 0; k < count; ++k) {
@@ -794,8 +789,8 @@ long PairPipeline::release_sliding(Simulation& sim, double dt) {
       friction_loads_[p] = now;
       store.force_friction[p] = now.force;
     }
-  }
-  return released;
+    return here;
+  });
 }
 
 PairHistories PairPipeline::histories_before(const ContactStore& store, std::size_t first, std::size_t count) {

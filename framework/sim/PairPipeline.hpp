@@ -155,6 +155,11 @@ class PairPipeline final : public Module {
   void apply_network(Simulation& sim, double dt);
   /// The velocities the bodies reach over dt under their loads (predicted_, predicted_angular_).
   void reached_velocities(Simulation& sim, double dt);
+  /// Calls per_batch(batch, first, states) on every batch of pairs, on all
+  /// threads, with the batch's states at the solved velocities; returns the
+  /// sum of what it returns.
+  template <class PerBatch>
+  long over_solved_batches(const bodies::Bodies& b, PerBatch&& per_batch);
   /// The states of the pairs [first, first + states.size()) at the solved velocities.
   void solved_states(const bodies::Bodies& b, std::size_t first, std::span<PairState> states) const;
   /// implicit_friction: the pairs solved as sticking whose law slides at the

@@ -201,7 +201,7 @@ TEST_CASE("at an imposed stress the flow curve of discontinuous thickening is S-
   // The lattice-free medium of the paper's system at phi = 0.56 with
   // mu_m = 1 in a 64^3 um box (542 spheres), each run to strain 5 (steady
   // from strain 1), as the campaigns s_curve_stress_64 and s_curve_rate_64
-  // run it (each run on two threads; well over an hour on two cores).
+  // run it (each run on two threads; about an hour and a half on two cores).
   // Across the onset of friction, sigma_tilde = 0.3 .. 16, the rate that
   // the imposed stress holds rises, falls over a range of stress by more
   // than two combined standard errors, and rises again above it: the
@@ -217,7 +217,8 @@ TEST_CASE("at an imposed stress the flow curve of discontinuous thickening is S-
   for (double sigma_tilde : stresses) {
     std::vector<std::string> keys = box;
     keys.push_back("domain.sigma_tilde=" + test::num(sigma_tilde));
-    keys.push_back("domain.shear_rate=10/s");
+    // each run starts near the rate it holds (the Stokes rescaling follows the start)
+    keys.push_back(sigma_tilde < 1 ? "domain.shear_rate=5/s" : "domain.shear_rate=10/s");
     Run run = test::make_run("paper/stress_controlled.yaml", keys, "stokes_drag");
     run.execute();
     const Units& u = run.simulation().units();
@@ -238,11 +239,9 @@ TEST_CASE("at an imposed stress the flow curve of discontinuous thickening is S-
   CHECK(drop > 2.0);
   REQUIRE(k > 0);  // the lower branch: the rate rises up to the falling range
   CHECK(rates[k].mean - rates[0].mean > 2.0 * std::hypot(rates[k].error, rates[0].error));
-  std::size_t slowest = 0;
-  for (std::size_t i = 1; i < rates.size(); ++i)
-    if (rates[i].mean < rates[slowest].mean) slowest = i;
+  // the upper branch: above the falling range the rate rises again
   const BlockAverage& top = rates.back();
-  CHECK(top.mean - rates[slowest].mean > 2.0 * std::hypot(top.error, rates[slowest].error));  // the upper branch
+  CHECK(top.mean - rates[m].mean > 2.0 * std::hypot(top.error, rates[m].error));
 
   std::vector<BlockAverage> imposed;  // sigma_tilde at the rates of k and m
   for (std::size_t at : {k, m}) {

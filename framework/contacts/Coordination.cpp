@@ -9,6 +9,10 @@ Coordination coordination(const ContactStore& store, const bodies::Bodies& b, in
   auto body_of = [&](int s) { return static_cast<std::size_t>(b.body[static_cast<std::size_t>(s)]); };
   auto contact = [&](std::size_t p) { return store.force_normal[p].squaredNorm() > 0.0; };
   count.assign(n, 0);
+  for (std::size_t p = 0; p < store.size(); ++p)
+    if (store.frictional[p]) count[body_of(store.sphere_i[p])] = count[body_of(store.sphere_j[p])] = 1;
+  for (const int c : count) z.frictional_bodies += c;
+  count.assign(n, 0);
   long& contacts = z.contacts;
   for (std::size_t p = 0; p < store.size(); ++p) {
     z.frictional += store.frictional[p];

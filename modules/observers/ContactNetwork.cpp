@@ -6,6 +6,7 @@
 //   contacts                    pairs the normal law pushes (gap < d_c)
 //   frictional_contacts         pairs the friction gate holds frictional
 //   frictional_fraction (f)     frictional_contacts / contacts
+//   frictional_particle_fraction (f_p)  bodies with a frictional contact / bodies (the paper's f)
 //   coordination_number_frictional  Z_f = 2 frictional_contacts / bodies
 //   coordination_number (Z)     2 contacts / bodies (contacts: pairs the normal law pushes)
 //   coordination_number_backbone (Z_backbone)  Z without rattlers (framework/contacts/Coordination.hpp)
@@ -40,6 +41,10 @@ class ContactNetwork final : public Observer {
     frictional_fraction_ =
         ts.declare("frictional_fraction", dim::none, "f = frictional contacts / contacts (NaN without contacts)",
                    Timeseries::Values::may_be_undefined, "frictional_fraction");
+    frictional_particles_ = ts.declare(
+        "frictional_particle_fraction", dim::none,
+        "f_p = bodies with at least one frictional contact / bodies: the paper's f (Sivadasan et al., eq. 4)",
+        Timeseries::Values::finite, "frictional_particle_fraction");
     coordination_frictional_ =
         ts.declare("coordination_number_frictional", dim::none, "Z_f = 2 frictional contacts / bodies");
     coordination_ =
@@ -50,7 +55,7 @@ class ContactNetwork final : public Observer {
                    Timeseries::Values::finite, "Z_backbone");
     rattler_count_ = sim.pair_slots().gate ? 2 : 4;
     for (const int c : {coordination_, backbone_, coordination_frictional_}) ts.set_panel(c, "coordination number");
-    ts.set_panel(frictional_fraction_, "frictional fraction $f$");
+    for (const int c : {frictional_fraction_, frictional_particles_}) ts.set_panel(c, "frictional fraction $f$");
     for (const int c : {substeps_mean_, substeps_max_}) ts.set_panel(c, "sub-steps per fluid step");
   }
   void observe(Simulation& sim, const Observation& now) override {
@@ -75,6 +80,8 @@ class ContactNetwork final : public Observer {
     ts.record(frictional_count_, step, static_cast<double>(z.frictional));
     ts.record(frictional_fraction_, step,
               z.contacts > 0 ? static_cast<double>(z.frictional) / static_cast<double>(z.contacts) : NAN);
+    ts.record(frictional_particles_, step,
+              static_cast<double>(z.frictional_bodies) / static_cast<double>(sim.bodies().size()));
     ts.record(coordination_frictional_, step,
               2.0 * static_cast<double>(z.frictional) / static_cast<double>(sim.bodies().size()));
     ts.record(coordination_, step, z.all);
@@ -88,7 +95,7 @@ class ContactNetwork final : public Observer {
 
  private:
   int substeps_mean_ = -1, substeps_max_ = -1, solver_iterations_ = -1, solves_ = -1, overlaps_ = -1, contact_count_ = -1,
-      frictional_count_ = -1, frictional_fraction_ = -1, coordination_ = -1, coordination_frictional_ = -1,
+      frictional_count_ = -1, frictional_fraction_ = -1, frictional_particles_ = -1, coordination_ = -1, coordination_frictional_ = -1,
       backbone_ = -1;
   int rattler_count_ = 4;
   std::vector<int> counts_;

@@ -72,3 +72,28 @@ TEST_CASE("the coordination number peels rattlers off", "[physics][jamming]") {
   CHECK(z.rattlers == 4);
   CHECK(z.backbone == 0.0);
 }
+
+TEST_CASE("the frictional particle fraction counts bodies with a frictional contact", "[physics][jamming]") {
+  // Three spheres in a row at gaps 0.001 and 0.002 in the layer (d_c =
+  // 0.004: |F_n| = 0.5625 and 0.125) and one apart; a critical load of 0.3
+  // makes the first pair frictional only. The paper's f counts particles:
+  // 2 of 4 (f_p = 0.5); the contacts' fraction is 1 of 2.
+  Run run = test::make_run_text(
+      "units: {tau: 1.0}\n"
+      "domain: {cells: [32, 16, 16]}\n"
+      "run: {steps: 1}\n"
+      "modules:\n"
+      "  shape_clumps:\n"
+      "    placement: list\n"
+      "    radius: 2\n"
+      "    bodies: [{position: [4, 8, 8], prescribed: true}, {position: [8.001, 8, 8], prescribed: true},\n"
+      "             {position: [12.003, 8, 8], prescribed: true}, {position: [24, 8, 8], prescribed: true}]\n"
+      "  repulsion: {c0: 1.0e-3, thickness: 0.004}\n"
+      "  critical_load: {force: 0.3}\n");
+  run.step();
+  std::vector<int> scratch;
+  const auto z = contacts::coordination(run.simulation().contact_store(), run.simulation().bodies(), 2, scratch);
+  CHECK(z.contacts == 2);
+  CHECK(z.frictional == 1);
+  CHECK(z.frictional_bodies == 2);
+}

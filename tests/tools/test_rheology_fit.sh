@@ -5,8 +5,9 @@
 # and phi(Iv) = phi_m / (1 + Iv^1/2), at 24 viscous numbers from 1e-4 to 0.3,
 # 1 % Gaussian noise on mu and 0.001 on phi, and the frictional fraction of
 # the paper's eq. 4, f = exp(-1.45 / sigma_tilde), at sigma_tilde from 1 to
-# 100 with 0.01 noise. The fit must return each parameter (mu_1, mu_2, I_0,
-# sigma_f) within three of its standard errors, and phi_m within 0.003.
+# 100 with 0.01 noise, and a particles' fraction exp(-2 / sigma_tilde). The
+# fit must return each parameter (mu_1, mu_2, I_0, both sigma_f) within
+# three of its standard errors, and phi_m within 0.003.
 # The same table as --pressure-imposed and an S-shaped synthetic flow curve
 # as --stress-imposed must be drawn (flow_curve.png) without changing the fits.
 # Usage: test_rheology_fit.sh SOURCE_DIR BINARY_DIR
@@ -22,14 +23,16 @@ mu1, mu2, i0, phi_m = 0.34, 0.7, 0.009, 0.6
 with open(sys.argv[1], "w", newline="") as f:
     w = csv.writer(f)
     w.writerow(["point", "run", "complete", "mu", "mu_err", "Iv", "Iv_err", "phi", "phi_err", "Z", "Z_err",
-                "eta_r", "eta_r_err", "frictional_fraction", "frictional_fraction_err", "sigma_tilde"])
+                "eta_r", "eta_r_err", "frictional_fraction", "frictional_fraction_err", "sigma_tilde",
+                "frictional_particle_fraction", "frictional_particle_fraction_err"])
     for k, (iv, s) in enumerate(zip(np.logspace(-4, np.log10(0.3), 24), np.logspace(2, 0, 24))):
         mu = mu1 + (mu2 - mu1) / (1 + i0 / iv) + iv + 2.5 * phi_m * np.sqrt(iv)
         phi = phi_m / (1 + np.sqrt(iv))
         mu_noisy, phi_noisy = mu * (1 + 0.01 * rng.standard_normal()), phi + 0.001 * rng.standard_normal()
         f = np.exp(-1.45 / s) + 0.01 * rng.standard_normal()
+        f_p = np.exp(-2.0 / s) + 0.01 * rng.standard_normal()
         w.writerow([k, f"point={k}", True, mu_noisy, 0.01 * mu, iv, 0.0, phi_noisy, 0.001, 3.5, 0.05, mu / iv, 0.0,
-                    f, 0.01, s])
+                    f, 0.01, s, f_p, 0.01])
 PY
 /usr/bin/python3 - "$out/stress.csv" <<'PY'
 import csv, sys
@@ -60,8 +63,9 @@ for name, truth, err in zip(("mu_1", "mu_2", "I_0"), (0.34, 0.7, 0.009), fit["er
 phi_m = fits["phi_m"]["0.5"]
 assert abs(phi_m - 0.6) <= 0.003, f"phi_m = {phi_m}"
 print(f"phi_m = {phi_m:.4f} (true 0.6)")
-friction = fits["frictional_fraction"]
-assert abs(friction["sigma_f"] - 1.45) <= 3 * friction["error"], friction
-print(f"sigma_f = {friction['sigma_f']:.4g} +- {friction['error']:.2g} (true 1.45)")
+for name, truth in (("frictional_fraction", 1.45), ("frictional_particle_fraction", 2.0)):
+    friction = fits[name]
+    assert abs(friction["sigma_f"] - truth) <= 3 * friction["error"], friction
+    print(f"sigma_f of {name} = {friction['sigma_f']:.4g} +- {friction['error']:.2g} (true {truth})")
 PY
 echo "rheology fit: ok"

@@ -146,11 +146,11 @@ int bench_contacts(const ContactsBenchOptions& o) {
     stability_table();
     return 0;
   }
-  std::printf("%-10s %-10s %8s %10s %12s %12s %8s %9s %14s %14s %12s %12s %10s\n", "sigma/s0", "strategy", "bodies",
-              "pairs", "frictional", "substeps", "retaken", "CG iter.", "pairs/s", "body-subst/s", "ms/substep", "ms/step",
-              "overlaps");
+  std::printf("%-10s %-10s %8s %10s %12s %12s %8s %8s %9s %14s %14s %12s %12s %10s\n", "sigma/s0", "strategy",
+              "bodies", "pairs", "frictional", "substeps", "retaken", "solves", "CG iter.", "pairs/s", "body-subst/s",
+              "ms/substep", "ms/step", "overlaps");
   for (double ratio : {1.0, 10.0, 100.0})
-    for (const char* strategy : {"implicit", "pairwise", "explicit"}) {
+    for (const char* strategy : {"implicit", "newton", "pairwise", "explicit"}) {
       Run run(Scenario::from_text(scene(ratio, strategy), "bench-contacts"));
       for (int s = 0; s < 2 * o.steps; ++s) run.step();
       const Cost before = costs(run);
@@ -166,23 +166,28 @@ int bench_contacts(const ContactsBenchOptions& o) {
                                     : 0.0;
       const double rejected = static_cast<double>(stats.interval_rejected - rejected_before) / o.steps;
       const long substeps = after.pair_calls - substeps_before;
+      const double solves =
+          static_cast<double>(stats.interval_solves - solves_before) / static_cast<double>(substeps);
       const double seconds =
           (after.pair_seconds - before.pair_seconds) + (after.neighbour_seconds - before.neighbour_seconds);
       const auto& store = run.simulation().contact_store();
       const double pairs = static_cast<double>(store.size());
       const long frictional = std::count(store.frictional.begin(), store.frictional.end(), std::uint8_t{1});
       const double bodies = static_cast<double>(run.simulation().bodies().size());
-      std::printf("%-10.0f %-10s %8.0f %10.0f %12ld %12.1f %8.1f %9.1f %14.3e %14.3e %12.3f %12.3f %10ld\n", ratio,
-                  strategy, bodies, pairs, frictional, static_cast<double>(substeps) / o.steps, rejected, iterations,
+      std::printf("%-10.0f %-10s %8.0f %10.0f %12ld %12.1f %8.1f %8.2f %9.1f %14.3e %14.3e %12.3f %12.3f %10ld\n",
+                  ratio, strategy, bodies, pairs, frictional, static_cast<double>(substeps) / o.steps, rejected, solves,
+                  iterations,
                   pairs * static_cast<double>(substeps) / seconds, bodies * static_cast<double>(substeps) / seconds,
                   1e3 * seconds / static_cast<double>(substeps), 1e3 * seconds / o.steps, store.stats.overlaps);
     }
   std::printf(
       "pairs: listed pairs (gap < lubrication cutoff + skin); pairs/s and body-subst/s count each listed pair or\n"
-      "body once per sub-step through the whole pipeline, the neighbour-list upkeep included; ms/step is the\n"
+      "body once per sub-step through the whole pipeline, the neighbour-list upkeep included; solves: network\n"
+      "solves per sub-step (friction's rounds, sub-steps taken again, Newton's corrections); ms/step is the\n"
       "contact time per fluid step, the figure the strategies compete on. Strategies: explicit (every law on the\n"
       "sub-step's start), pairwise (explicit, lubrication by backward Euler per pair), implicit (one linearly\n"
-      "implicit step over the contact network, contacts.integration: implicit).\n");
+      "implicit step over the contact network, contacts.integration: implicit), newton (implicit with Newton\n"
+      "corrections of the gaps, contacts.newton_iterations: 30).\n");
   stability_table();
   return 0;
 }

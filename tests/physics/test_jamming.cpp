@@ -23,6 +23,24 @@ double result(const Run& run, const std::string& name) {
   return 0;
 }
 
+/// Four fixed spheres (a = 2) on a line at x = 4, 8.001, `third` and 24, in
+/// a repulsion layer of d_c = 0.004, and `extra` modules.
+std::string row_of_spheres(double third, const std::string& extra = "") {
+  return "units: {tau: 1.0}\n"
+         "domain: {cells: [32, 16, 16]}\n"
+         "run: {steps: 1}\n"
+         "modules:\n"
+         "  shape_clumps:\n"
+         "    placement: list\n"
+         "    radius: 2\n"
+         "    bodies: [{position: [4, 8, 8], prescribed: true}, {position: [8.001, 8, 8], prescribed: true},\n"
+         "             {position: [" +
+         test::num(third) +
+         ", 8, 8], prescribed: true}, {position: [24, 8, 8], prescribed: true}]\n"
+         "  repulsion: {c0: 1.0e-3, thickness: 0.004}\n" +
+         extra;
+}
+
 }  // namespace
 
 TEST_CASE("frictionless spheres jam with six contacts each", "[physics][jamming][slow]") {
@@ -51,17 +69,7 @@ TEST_CASE("strongly frictional spheres jam looser with about four contacts each"
 TEST_CASE("the coordination number peels rattlers off", "[physics][jamming]") {
   // Three spheres in a row touching (each end has one contact) and one
   // apart: Z = 2 * 2 / 4 = 1; with least = 2 every body is a rattler.
-  Run run = test::make_run_text(
-      "units: {tau: 1.0}\n"
-      "domain: {cells: [32, 16, 16]}\n"
-      "run: {steps: 1}\n"
-      "modules:\n"
-      "  shape_clumps:\n"
-      "    placement: list\n"
-      "    radius: 2\n"
-      "    bodies: [{position: [4, 8, 8], prescribed: true}, {position: [8.001, 8, 8], prescribed: true},\n"
-      "             {position: [12.002, 8, 8], prescribed: true}, {position: [24, 8, 8], prescribed: true}]\n"
-      "  repulsion: {c0: 1.0e-3, thickness: 0.004}\n");
+  Run run = test::make_run_text(row_of_spheres(12.002));
   run.step();
   std::vector<int> scratch;
   auto z = contacts::coordination(run.simulation().contact_store(), run.simulation().bodies(), 1, scratch);
@@ -78,18 +86,7 @@ TEST_CASE("the frictional particle fraction counts bodies with a frictional cont
   // 0.004: |F_n| = 0.5625 and 0.125) and one apart; a critical load of 0.3
   // makes the first pair frictional only. The paper's f counts particles:
   // 2 of 4 (f_p = 0.5); the contacts' fraction is 1 of 2.
-  Run run = test::make_run_text(
-      "units: {tau: 1.0}\n"
-      "domain: {cells: [32, 16, 16]}\n"
-      "run: {steps: 1}\n"
-      "modules:\n"
-      "  shape_clumps:\n"
-      "    placement: list\n"
-      "    radius: 2\n"
-      "    bodies: [{position: [4, 8, 8], prescribed: true}, {position: [8.001, 8, 8], prescribed: true},\n"
-      "             {position: [12.003, 8, 8], prescribed: true}, {position: [24, 8, 8], prescribed: true}]\n"
-      "  repulsion: {c0: 1.0e-3, thickness: 0.004}\n"
-      "  critical_load: {force: 0.3}\n");
+  Run run = test::make_run_text(row_of_spheres(12.003, "  critical_load: {force: 0.3}\n"));
   run.step();
   std::vector<int> scratch;
   const auto z = contacts::coordination(run.simulation().contact_store(), run.simulation().bodies(), 2, scratch);

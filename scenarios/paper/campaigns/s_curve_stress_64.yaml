@@ -10,7 +10,8 @@
 # branch that rate control cannot hold (Mari, Seto, Morris & Denn, PRE 91,
 # 052302, 2015). 10-17 min a run on one core of an AMD EPYC.
 # Measured: the rate falls from 11.3 to 8.4 /s over sigma_tilde = 1 .. 4 and
-# rises again to 13.2 /s at 16; sigma_tilde = 32 jams the box (the rate
+# rises again to 13.2 /s at 16 (from a second packing,
+# s_curve_stress_64_seed2.yaml, it holds at 11.1 .. 10.6 /s over 1 .. 4); sigma_tilde = 32 jams the box (the rate
 # falls below 1 % of its start at strain 2.5 and the run stops with its
 # checkpoint), the others complete (docs/reproduction.md, "Flow curves at
 # imposed stress").

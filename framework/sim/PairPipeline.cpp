@@ -522,7 +522,7 @@ void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::pt
       squeeze_correction_[p] = 0.0;
       // The normal load at h_0 - dt u_0: F(X_0 + dt V_0), so that the solve's
       // response to dV gives the load at h_0 - dt u_1 (as the spring's trial does).
-      const double increment = std::max(-normal_force_[p], dt * normal_stiffness_[p] * s.approach_speed());
+      const double increment = normal_increment(p, s.approach_speed(), dt);
       store.load[p].force -= increment * s.normal;
       PairResponse r;
       if (slots.lubrication && slots.lubrication->linearized()) r = slots.lubrication->response(s);
@@ -658,11 +658,10 @@ long PairPipeline::relinearize(Simulation& sim, double dt) {
       normal_force_[p] = batch.normal_force[k];
       normal_stiffness_[p] = stiffness;
       // the loads of the new linear model at the sub-step's starting velocities
-      const double increment = std::max(-normal_force_[p], dt * stiffness * u0 - stiffness * shift);
       PairLoad& total = store.load[p];
       const PairLoad& friction = friction_loads_[p];
-      total.force = lubrication[k].force + normal[k].force - increment * s.normal -
-                    correction * (u0 - shift / dt) * s.normal + friction.force;
+      total.force = lubrication[k].force + normal[k].force - normal_increment(p, u0, dt) * s.normal -
+                    squeeze_newton_force(p, u0, dt) * s.normal + friction.force;
       total.torque_i = lubrication[k].torque_i + normal[k].torque_i + friction.torque_i;
       total.torque_j = lubrication[k].torque_j + normal[k].torque_j + friction.torque_j;
       ImplicitNetwork::Link& l = links[p];
@@ -703,9 +702,12 @@ void PairPipeline::apply_network(Simulation& sim, double dt) {
     const std::span<PairLoad> lubrication(batch.lubrication.data(), count);
     std::fill(lubrication.begin(), lubrication.end(), PairLoad{});
     // lubrication at the linearisation gaps (h_0 unless Newton moved them)
-    for (std::size_t k = 0; k < count; ++k) states[k].gap -= linearization_shift_[f + k];
+    const bool moved = newton_iterations_ > 0;
+    if (moved)
+      for (std::size_t k = 0; k < count; ++k) states[k].gap -= linearization_shift_[f + k];
     if (slots.lubrication) slots.lubrication->evaluate(states, 0.0, lubrication);
-    for (std::size_t k = 0; k < count; ++k) states[k].gap = states_[f + k].gap;
+    if (moved)
+      for (std::size_t k = 0; k < count; ++k) states[k].gap = states_[f + k].gap;
     if (implicit_friction_) advance_friction(sim, f, states, dt, batch);
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t p = f + k;
@@ -713,12 +715,9 @@ void PairPipeline::apply_network(Simulation& sim, double dt) {
       const double u = states[k].approach_speed();
       // the normal load at h_1 = h_0 - dt u_1, linearised about the gap
       // g = h_0 - shift; it never pulls
-      const double increment =
-          std::max(-normal_force_[p], dt * normal_stiffness_[p] * u - normal_stiffness_[p] * linearization_shift_[p]);
       PairLoad normal = normal_loads_[p];
-      normal.force -= increment * states[k].normal;
-      if (squeeze_correction_[p] > 0.0)
-        lubrication[k].force -= squeeze_correction_[p] * (u - linearization_shift_[p] / dt) * states[k].normal;
+      normal.force -= normal_increment(p, u, dt) * states[k].normal;
+      if (squeeze_correction_[p] > 0.0) lubrication[k].force -= squeeze_newton_force(p, u, dt) * states[k].normal;
       PairLoad& total = store.load[p];
       total.force = lubrication[k].force + normal.force + friction.force;
       total.torque_i = lubrication[k].torque_i + normal.torque_i + friction.torque_i;

@@ -54,6 +54,7 @@
 //   (they grow only as ln(1/h)); friction and the gate keep the sub-step's
 //   start. The corrections stop when no reached gap differs from its g by
 //   more than newton_tolerance of it.
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -148,6 +149,15 @@ class PairPipeline final : public Module {
   /// of each pair whose reached gap left its linearisation gap afresh about
   /// the reached gap (PairPipeline.hpp, integration); returns how many moved.
   long relinearize(Simulation& sim, double dt);
+  /// The linear model's normal load beyond F_n(g) at approach speed u over
+  /// dt: k_n (g - h_1) = k_n (dt u - shift), never below -F_n(g) (it never pulls).
+  double normal_increment(std::size_t p, double u, double dt) const {
+    return std::max(-normal_force_[p], dt * normal_stiffness_[p] * u - normal_stiffness_[p] * linearization_shift_[p]);
+  }
+  /// Newton's squeeze term -dt u_g dR/dh (u - u_g) at approach speed u, u_g = shift / dt.
+  double squeeze_newton_force(std::size_t p, double u, double dt) const {
+    return squeeze_correction_[p] * (u - linearization_shift_[p] / dt);
+  }
   /// The longest sub-step over which no pair closes by more than gap_fraction
   /// of its gap at the solved velocities (infinity: no pair closes).
   double longest_accepted(const Simulation& sim, double dt) const;

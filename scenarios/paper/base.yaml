@@ -61,6 +61,12 @@
 #                about 72 (2.4 sub-steps against 20), eta_r, mu, Z within 0.6
 #                combined errors; at 100 /s 47 min against 34, within 1.7.
 #   double       the populations in double precision
+# and the convergence checks of one state point (campaigns/convergence.yaml):
+#   larger_box     a box 1.5 times larger each way, 144 x 96 x 144 um (about 4100 spheres)
+#   finer_lattice  a = 6 dx instead of 4 (dx = 2/3 um, 144 x 96 x 144 cells; the
+#                  fluid steps and the remap distance scaled so that Re_p, St
+#                  and the remap's 0.05 dx stay those of the file as written)
+#   longer_strain  to strain 10, averages over strain 1-10 instead of 1-5
 # Test: tests/regression/test_scenarios.cpp (a few steps of each variant).
 name: paper_base
 units:
@@ -101,3 +107,10 @@ variants:  # oobleck run FILE --variant NAME; tools/sweep --set variant=NAME,NAM
   implicit_friction: {contacts: {implicit_friction: true}}
   explicit_friction: {contacts: {implicit_friction: false}}
   double: {modules: {fluid_lbm: {precision: double}}}
+  larger_box: {domain: {cells: [144, 96, 144]}}
+  finer_lattice:
+    units: {dx: 0.666667 um}
+    domain: {cells: [144, 96, 144]}
+    run: {max_steps: 112725}
+    modules: {coupling_nt: {remap_distance: 0.0333333 um}}
+  longer_strain: {run: {strain: 10, max_steps: 100200}}

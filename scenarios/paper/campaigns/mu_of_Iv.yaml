@@ -4,8 +4,9 @@
 # sigma_tilde from about 0.3 to 100 at phi = 0.56. Each run is the paper's
 # box to strain 5 (20 min to 1 h on 2 cores of an AMD EPYC). The phi = 0.56
 # row runs first: it is the eta_r(sigma_tilde) curve and the sub-step check;
-# then phi = 0.50, and phi = 0.58 before 0.53: the densest row reaches the
-# smallest Iv, which decides mu_1.
+# then phi = 0.50, and phi = 0.58 before 0.53, each row from the fastest
+# rate down: the densest row's fast rates reach the smallest Iv at
+# sigma_tilde >= 1, which decide mu_1.
 #   tools/sweep --campaign scenarios/paper/campaigns/mu_of_Iv.yaml --dry-run
 #   tools/sweep --campaign scenarios/paper/campaigns/mu_of_Iv.yaml --commit
 #   tools/rheology docs/reproduction/mu_of_Iv/mu_of_Iv.csv
@@ -15,6 +16,6 @@ variant: lattice
 threads: 2
 set:
   modules.shape_clumps.packing.volume_fraction: [0.56, 0.50, 0.58, 0.53]
-  domain.shear_rate: [3/s, 10/s, 30/s, 100/s]
+  domain.shear_rate: [100/s, 30/s, 10/s, 3/s]
 fixed:
   modules.friction_luding.mu: 0.5

@@ -141,7 +141,7 @@ int bench_contacts(const ContactsBenchOptions& o) {
       "oobleck bench contacts: 96 x 64 x 96 box, a = 4 +- 0.2, phi = 0.56, Lees-Edwards shear %.0e /dt, Stokes drag;\n"
       "lubrication + repulsion (d_c = %.3f) + critical load + Luding friction; %d steps after %d of warm-up\n",
       kShearRate, kLayer, o.steps, 2 * o.steps);
-  std::printf("%s\n", machine_line().c_str());
+  std::printf("%s; core-to-core hand-off %.0f ns one way\n", machine_line().c_str(), handoff_nanoseconds());
   if (o.stability_only) {
     stability_table();
     return 0;

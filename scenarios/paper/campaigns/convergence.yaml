@@ -9,7 +9,7 @@
 #       docs/reproduction/convergence/convergence.csv
 description: box, resolution and averaging window at phi = 0.56, 30 /s
 scenario: ../base.yaml
-threads: 2
+threads: 1
 set:
   variant: [longer_strain, larger_box, finer_lattice]
 fixed:

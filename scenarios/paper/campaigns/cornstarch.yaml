@@ -3,7 +3,7 @@
 description: clumps at mu_m = 1, lattice
 scenario: ../cornstarch.yaml
 variant: lattice
-threads: 2
+threads: 1
 set:
   modules.shape_clumps.packing.volume_fraction: [0.44, 0.47, 0.50]
   domain.shear_rate: [10/s, 100/s]

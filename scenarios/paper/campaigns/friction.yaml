@@ -5,7 +5,7 @@
 description: mu(Iv) and phi_J, Z_J over mu_m, lattice
 scenario: ../base.yaml
 variant: lattice
-threads: 2
+threads: 1
 set:
   modules.friction_luding.mu: [0.01, 0.1, 1, 10]
   modules.shape_clumps.packing.volume_fraction: [0.50, 0.54, 0.58]

@@ -7,7 +7,7 @@
 description: lattice against stokes_drag at four state points
 scenario: ../base.yaml
 variant: stokes_drag
-threads: 2
+threads: 1
 set:
   modules.shape_clumps.packing.volume_fraction: [0.53, 0.56]
   domain.shear_rate: [10/s, 100/s]

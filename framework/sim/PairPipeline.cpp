@@ -901,7 +901,8 @@ std::string PairPipeline::describe(Phase phase) const {
   } else {
     s << slots_text_;
     if (implicit_)
-      s << "; implicit network, friction " << (implicit_friction_ ? "in the solve" : "explicit");
+      s << "; implicit network (conjugate gradients to a relative residual of " << tolerance_ << "), friction "
+        << (implicit_friction_ ? "in the solve" : "explicit");
     if (implicit_ && newton_iterations_ > 0)
       s << "; up to " << newton_iterations_ << " Newton corrections of the gaps (tolerance " << newton_tolerance_ << ")";
     if (explicit_friction_substeps_ > 0.0)

@@ -36,6 +36,12 @@
 # it gives eta_r = 108 +- 5, mu = 0.625 +- 0.013, Z = 3.64 +- 0.06 against
 # 91 +- 6, 0.642 +- 0.017, 3.58 +- 0.06 from the explicit strategy with
 # explicit lubrication at 81 sub-steps (bench/README.md).
+# The network's conjugate gradients stop at a relative residual of 1e-4
+# (contacts.tolerance; the framework's default is 1e-6), 9.5 and 16
+# iterations a solve at 30 and 100 /s instead of 16 and 29: run on from
+# the strain-5 state for 500 fluid steps, the stress moves by 1e-4 and 2e-9
+# of itself where 8 sub-steps per fluid step instead of 7 and 4 move it by
+# 5e-3 and 1e-3 (bench/README.md, "The network solve's tolerance").
 # The populations are floats holding f - w (modules.fluid_lbm.precision):
 # a fifth off the coupled step on an AMD EPYC, and in the 48^3 box at 30 /s
 # to strain 3 eta_r, mu, Z and f within 1.1 combined errors of the double
@@ -86,6 +92,7 @@ output:
   checkpoint_every: 5000
 contacts:
   integration: implicit
+  tolerance: 1e-4
   max_substeps: 2000
 modules:
   fluid_lbm: {initial: {flow: shear}, precision: float}

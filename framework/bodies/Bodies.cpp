@@ -3,6 +3,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
+#include <stdexcept>
 #include <string_view>
 #include <utility>
 
@@ -106,6 +107,49 @@ int Bodies::add(const Shape& shape, double density, const BodyState& s) {
   }
   set_angular_velocity(b, s.angular_velocity);
   return b;
+}
+
+namespace {
+
+template <class T>
+void permute(std::vector<T>& values, const std::vector<std::size_t>& order) {
+  std::vector<T> sorted;
+  sorted.reserve(values.size());
+  for (const std::size_t i : order) sorted.push_back(values[i]);
+  values = std::move(sorted);
+}
+
+}  // namespace
+
+void Bodies::reorder(const std::vector<std::size_t>& order) {
+  std::vector<std::uint8_t> named(size(), 0);
+  for (const std::size_t b : order)
+    if (b >= size() || named[b]++ != 0) throw std::invalid_argument("Bodies::reorder: the order must name every body once");
+  if (order.size() != size()) throw std::invalid_argument("Bodies::reorder: the order must name every body once");
+  std::vector<int> spheres_body, spheres_first;
+  std::vector<Eigen::Vector3d> spheres_offset, spheres_position;
+  std::vector<double> spheres_radius;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t b = order[k];
+    spheres_first.push_back(static_cast<int>(spheres_body.size()));
+    for (int s = first_sphere[b]; s < first_sphere[b] + number_of_spheres[b]; ++s) {
+      const auto u = static_cast<std::size_t>(s);
+      spheres_body.push_back(static_cast<int>(k));
+      spheres_offset.push_back(offset[u]);
+      spheres_radius.push_back(radius[u]);
+      spheres_position.push_back(sphere_position[u]);
+    }
+  }
+  permute(id, order), permute(position, order), permute(orientation, order), permute(velocity, order);
+  permute(angular_momentum, order), permute(angular_velocity, order), permute(force_fluid, order);
+  permute(torque_fluid, order), permute(moment_fluid, order), permute(force, order), permute(torque, order);
+  permute(force_external, order), permute(mass, order), permute(inertia, order), permute(prescribed, order);
+  permute(number_of_spheres, order), permute(volume, order);
+  first_sphere = std::move(spheres_first);
+  body = std::move(spheres_body);
+  offset = std::move(spheres_offset);
+  radius = std::move(spheres_radius);
+  sphere_position = std::move(spheres_position);
 }
 
 void Bodies::update_sphere_positions() {

@@ -71,6 +71,12 @@ class Bodies {
   double kinetic_energy() const;
   Eigen::Vector3d momentum() const;
 
+  /// Puts the bodies in the given order: body k becomes the one at index
+  /// order[k] before (every per-body array, the spheres kept contiguous per
+  /// body, ids carried along). Spatially sorted bodies keep each thread's
+  /// share of the pair loops and of the bodies on the same region.
+  void reorder(const std::vector<std::size_t>& order);
+
   /// Saves or restores every array (checkpoints); a restored one is checked
   /// (sizes, each body's consecutive spheres, masses) before use.
   void archive(StateArchive& archive);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <sstream>
 
@@ -240,6 +241,16 @@ void ShapeClumps::configure(const ConfigNode& own, Simulation& sim) {
     const double k = std::cbrt(target / volume);  // exact fraction: scale every radius alike
     for (std::size_t i = 0; i < radii.size(); ++i) store.add(make_shape(k * radii[i], i), density, {});
     const bodies::PackingResult packed = bodies::pack(store, domain, gap, rng);
+    // In the order of z, the vorticity axis that a shear in x-y does not
+    // advect: a thread's share of the bodies then stays one slab of the box,
+    // and so do the pairs it walks (the list follows the spheres' order).
+    // The packed bodies are numbered in that order.
+    std::vector<std::size_t> order(store.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t i, std::size_t j) { return store.position[i].z() < store.position[j].z(); });
+    store.reorder(order);
+    std::sort(store.id.begin(), store.id.end());
     if (p.text("motion") == "affine") start_affine(store, domain, p);
     what << store.size() << " bodies packed to phi = " << p.real("volume_fraction") << " (" << sizes.describe()
          << ", scaled by " << k

@@ -101,3 +101,36 @@ TEST_CASE("the neighbour list asks for a rebuild after half a skin of motion or 
   list.build(b, d, 0.0);
   CHECK(list.needs_rebuild(b, d, 30.0));  // the image offset drifted by 1.2 > skin
 }
+
+TEST_CASE("reordering bodies carries every array and keeps each body's spheres together", "[bodies]") {
+  bodies::Bodies b;
+  bodies::Shape pair;  // a two-sphere clump
+  pair.offsets = {Eigen::Vector3d(-0.5, 0, 0), Eigen::Vector3d(0.5, 0, 0)};
+  pair.radii = {1.0, 1.5};
+  pair.volume = 10.0;
+  pair.inertia = Eigen::Vector3d(1, 2, 3);
+  for (int k = 0; k < 3; ++k) {
+    bodies::BodyState s;
+    s.position = Eigen::Vector3d(k, 0, 10.0 - k);
+    s.velocity = Eigen::Vector3d(0, k, 0);
+    if (k == 1)
+      b.add(pair, 2.0, s);
+    else
+      b.add(bodies::Shape::sphere(1.0 + k), 1.0, s);
+  }
+  b.reorder({2, 0, 1});
+  CHECK(b.id == std::vector<std::int64_t>{2, 0, 1});
+  CHECK(b.position[0].x() == 2.0);
+  CHECK(b.velocity[2].y() == 1.0);
+  CHECK(b.mass[2] == 20.0);
+  CHECK(b.number_of_spheres == std::vector<int>{1, 1, 2});
+  CHECK(b.first_sphere == std::vector<int>{0, 1, 2});
+  CHECK(b.body == std::vector<int>{0, 1, 2, 2});
+  CHECK(b.radius == std::vector<double>{3.0, 1.0, 1.0, 1.5});
+  for (std::size_t s = 0; s < b.sphere_count(); ++s) {  // the cached world positions moved with their bodies
+    const auto owner = static_cast<std::size_t>(b.body[s]);
+    CHECK((b.sphere_position[s] - (b.position[owner] + b.offset[s])).norm() < 1e-12);
+  }
+  CHECK_THROWS_AS(b.reorder({0, 0, 1}), std::invalid_argument);
+  CHECK_THROWS_AS(b.reorder({0, 1}), std::invalid_argument);
+}

@@ -28,11 +28,16 @@
 # 0.05 dx (remap_distance): on the quick-start suspension this changes eta_r
 # by 0.2 % (its error bar is 2.4 %) and saves two thirds of the mapping.
 # The contacts are stepped implicitly (contacts.integration: implicit,
-# framework/contacts/ImplicitNetwork.hpp), the friction spring in the solve
-# where its explicit stable interval would ask for more than 8 sub-steps per
-# fluid step (implicit_friction: auto; below 30 /s here, where the Stokes
-# rescaling stiffens it) and explicit above: 2 to 7 sub-steps per fluid step
-# where the explicit strategy takes 40 to 80. In a 48^3 box at 30 /s to strain 1.5
+# framework/contacts/ImplicitNetwork.hpp) with the friction spring explicit
+# (contacts.implicit_friction: false): its stable interval sets 4, 7, 12 and
+# 20 sub-steps per fluid step at 100, 30, 10 and 3 /s, where the explicit
+# strategy takes 40 to 250. Friction in the solve, which the framework's
+# `auto` would take below 30 /s here, is not accurate where friction carries
+# the stress at moderate loads: in a 48^3 box at 30 /s (strain 1-3) it gives
+# eta_r = 191 +- 20, mu = 0.524 +- 0.009 against 106 +- 5, 0.636 +- 0.014
+# with the spring explicit, and phi = 0.58 at 10 /s jams with it (eta_r about
+# 11 000, three times the 100 /s point's); bench/README.md, "Friction in the
+# solve at moderate loads". In a 48^3 box at 30 /s to strain 1.5
 # it gives eta_r = 108 +- 5, mu = 0.625 +- 0.013, Z = 3.64 +- 0.06 against
 # 91 +- 6, 0.642 +- 0.017, 3.58 +- 0.06 from the explicit strategy with
 # explicit lubrication at 81 sub-steps (bench/README.md).
@@ -60,12 +65,13 @@
 #                the reference the implicit default was checked against
 #   implicit_friction  the friction spring in the implicit solve at every
 #                rate, the sub-steps bounded by 0.6 of its interval over the
-#                frictional pairs only
-#   explicit_friction  the friction spring explicit at every rate, its
-#                stable interval bounding the sub-steps. Whole runs of the
-#                two (bench/README.md): at 3 /s 28 min with the solve against
-#                about 72 (2.4 sub-steps against 20), eta_r, mu, Z within 0.6
-#                combined errors; at 100 /s 47 min against 34, within 1.7.
+#                frictional pairs only. Whole runs against friction explicit
+#                (bench/README.md): at 3 /s (f = 0.0004) 28 min against about
+#                72 (2.4 sub-steps against 20), eta_r, mu, Z within 0.6
+#                combined errors; at 100 /s within 1.7; at 30 /s in a 48^3
+#                box eta_r 1.8 times too high (above)
+#   auto_friction  the framework's implicit_friction: auto (the solve where
+#                the explicit spring would need over 8 sub-steps per fluid step)
 #   double       the populations in double precision
 # and the convergence checks of one state point (campaigns/convergence.yaml):
 #   larger_box     a box 1.5 times larger each way, 144 x 96 x 144 um (about 4100 spheres)
@@ -92,6 +98,7 @@ output:
   checkpoint_every: 5000
 contacts:
   integration: implicit
+  implicit_friction: false
   tolerance: 1e-4
   max_substeps: 2000
 modules:
@@ -112,7 +119,7 @@ variants:  # oobleck run FILE --variant NAME; tools/sweep --set variant=NAME,NAM
   coulomb: {modules: {critical_load: null, coulomb: {}}}
   explicit: {contacts: {integration: explicit}, modules: {lubrication: {integration: explicit}}}
   implicit_friction: {contacts: {implicit_friction: true}}
-  explicit_friction: {contacts: {implicit_friction: false}}
+  auto_friction: {contacts: {implicit_friction: auto}}
   double: {modules: {fluid_lbm: {precision: double}}}
   larger_box: {domain: {cells: [144, 96, 144]}}
   finer_lattice:

@@ -65,10 +65,12 @@ int check(const CommandLine& cl) {
   return 0;
 }
 
-void progress_line(const Run& run, double elapsed) {
+/// `first`: the step this execution started from (a restarted run's rate
+/// counts only the steps it has taken).
+void progress_line(const Run& run, double elapsed, long first) {
   const Simulation& sim = run.simulation();
   const long step = sim.clock().step, total = sim.clock().total_steps;
-  const double rate = step / std::max(elapsed, 1e-9);
+  const double rate = static_cast<double>(step - first) / std::max(elapsed, 1e-9);
   std::string strain;
   if (sim.domain().sheared()) strain = fmt::format(", strain {:.3g}", sim.domain().strain(sim.clock().time()));
   std::string mlups;
@@ -104,7 +106,8 @@ int run(const CommandLine& cl) {
     spdlog::warn("signal {} arrived during the set-up, before the first step: stopping without stepping",
                  static_cast<int>(stop_signal));
   try {
-    run.execute(progress_line, &stop_signal);
+    const long first = run.simulation().clock().step;
+    run.execute([first](const Run& r, double elapsed) { progress_line(r, elapsed, first); }, &stop_signal);
   } catch (const RunError& e) {
     const bool kept = std::filesystem::exists(run.checkpoint());
     throw RunError("run '" + run.name() + "' failed at step " + std::to_string(run.simulation().clock().step) + ": " +

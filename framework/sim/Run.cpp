@@ -406,20 +406,41 @@ void archive_run(StateArchive& a, Simulation& sim, Scheduler& scheduler, const s
 void Run::save_checkpoint(const std::filesystem::path& path) {
   StateArchive a;
   archive_run(a, *sim_, *scheduler_, name_);
+  double wall = wall_seconds();
+  a.value("run.wall_seconds", wall);
   a.write(path);
 }
 
 void Run::restore_checkpoint(const std::filesystem::path& path) {
   StateArchive a = StateArchive::read(path);
   archive_run(a, *sim_, *scheduler_, name_);
+  if (a.next_is("run.wall_seconds")) a.value("run.wall_seconds", wall_seconds_);  // absent before it was kept
   if (sim_->clock().step > sim_->clock().total_steps)
     throw InputError("checkpoint '" + path.string() + "' is at step " + std::to_string(sim_->clock().step) +
                      ", past this run's " + std::to_string(sim_->clock().total_steps) + " steps.");
 }
 
 double Run::execute(const std::function<void(const Run&, double)>& progress, const volatile std::sig_atomic_t* stop) {
+  const auto start = std::chrono::steady_clock::now();
+  stepping_ = true;
+  stepping_since_ = start;
+  const auto stop_clock = [this] {
+    wall_seconds_ = wall_seconds();
+    stepping_ = false;
+  };
+  try {
+    steps(progress, stop, start);
+  } catch (...) {  // the time stepped counts also when a step fails
+    stop_clock();
+    throw;
+  }
+  stop_clock();
+  return wall_seconds_;
+}
+
+void Run::steps(const std::function<void(const Run&, double)>& progress, const volatile std::sig_atomic_t* stop,
+                std::chrono::steady_clock::time_point start) {
   using clock = std::chrono::steady_clock;
-  const auto start = clock::now();
   auto last = start;
   while (!finished() && !(stop && *stop)) {
     step();
@@ -433,8 +454,11 @@ double Run::execute(const std::function<void(const Run&, double)>& progress, con
       progress(*this, std::chrono::duration<double>(now - start).count());
     }
   }
-  wall_seconds_ += std::chrono::duration<double>(clock::now() - start).count();
-  return wall_seconds_;
+}
+
+double Run::wall_seconds() const {
+  if (!stepping_) return wall_seconds_;
+  return wall_seconds_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - stepping_since_).count();
 }
 
 }  // namespace oobleck

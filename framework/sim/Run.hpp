@@ -5,6 +5,7 @@
 // before any step runs.
 #include <yaml-cpp/yaml.h>
 
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <functional>
@@ -70,12 +71,17 @@ class Run {
   long checkpoint_every() const { return checkpoint_every_; }
   /// For runs with an output directory (the command line), not for tests.
   void enable_checkpoints() { checkpoints_ = true; }
-  double wall_seconds() const { return wall_seconds_; }
+  /// Wall time spent stepping, over every execute() and, through the
+  /// checkpoints, over the runs this one continues.
+  double wall_seconds() const;
   double progress_interval_s() const { return progress_interval_s_; }
 
  private:
   /// Bodies and, where asked, the fluid subsample at the current step.
   void record_snapshot();
+  /// execute()'s loop: steps, snapshots, checkpoints and progress lines.
+  void steps(const std::function<void(const Run&, double)>& progress, const volatile std::sig_atomic_t* stop,
+             std::chrono::steady_clock::time_point start);
 
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<Scheduler> scheduler_;
@@ -88,7 +94,9 @@ class Run {
   double progress_interval_s_ = 5.0;
   long checkpoint_every_ = 0, snapshot_every_ = 0;
   bool checkpoints_ = false;
-  double wall_seconds_ = 0.0;
+  double wall_seconds_ = 0.0;  // of the finished execute() calls and the restored checkpoint
+  bool stepping_ = false;      // in execute(), since stepping_since_
+  std::chrono::steady_clock::time_point stepping_since_;
 };
 
 }  // namespace oobleck

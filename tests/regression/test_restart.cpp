@@ -105,6 +105,17 @@ TEST_CASE("a restarted run continues bit for bit", "[restart]") {
   CHECK(std::count(engaged.begin(), engaged.end(), std::uint8_t{1}) > 0);  // friction springs
 }
 
+TEST_CASE("a restarted run carries the wall time stepped before it", "[restart]") {
+  const auto checkpoint = test::scratch_dir() / "wall_time.checkpoint";
+  Run first = test::make_run("quickstart.yaml", {"run={steps: 20}", "output.checkpoint_every=0"});
+  const double stepped = first.execute();
+  REQUIRE(stepped > 0.0);
+  first.save_checkpoint(checkpoint);
+  Run resumed = test::make_run("quickstart.yaml", {"run={steps: 20}", "output.checkpoint_every=0"});
+  resumed.restore_checkpoint(checkpoint);
+  CHECK(resumed.wall_seconds() == stepped);  // summary.json's wall_time_s counts both runs
+}
+
 TEST_CASE("a checkpoint of another scenario is refused before any step", "[restart]") {
   const auto checkpoint = test::scratch_dir() / "other.checkpoint";
   {
@@ -211,13 +222,21 @@ TEST_CASE("SIGTERM leaves a checkpoint and whole output, and the run goes on fro
   CHECK(std::filesystem::exists(out / "quickstart.h5"));
   for (const auto& entry : std::filesystem::directory_iterator(out))  // nothing half-written
     CHECK(entry.path().string().find(".tmp") == std::string::npos);
+  const auto wall_time = [&] {  // summary.json's wall_time_s
+    std::ifstream summary(out / "summary.json");
+    const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+    const auto at = text.find("\"wall_time_s\": ");
+    REQUIRE(at != std::string::npos);
+    return std::make_pair(std::stod(text.substr(at + 15)), text);
+  };
+  const double stopped_wall = wall_time().first;
 
   const auto resumed = test::run_oobleck(run + " --restart " + (out / "quickstart.checkpoint").string());
   INFO(resumed.output);
   CHECK(resumed.status == 0);
   CHECK(resumed.output.find("continuing from") != std::string::npos);
-  std::ifstream summary(out / "summary.json");
-  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  const auto [resumed_wall, text] = wall_time();
+  CHECK(resumed_wall > stopped_wall);  // the time before the stop is carried over
   CHECK(text.find("\"steps\": 802") != std::string::npos);
   CHECK(text.find("\"complete\": true") != std::string::npos);
   CHECK(std::filesystem::exists(out / "quickstart_bodies.xdmf"));  // the snapshots, for ParaView

@@ -1,5 +1,6 @@
 #include "framework/bodies/Bodies.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
@@ -123,9 +124,9 @@ void permute(std::vector<T>& values, const std::vector<std::size_t>& order) {
 
 void Bodies::reorder(const std::vector<std::size_t>& order) {
   std::vector<std::uint8_t> named(size(), 0);
-  for (const std::size_t b : order)
-    if (b >= size() || named[b]++ != 0) throw std::invalid_argument("Bodies::reorder: the order must name every body once");
-  if (order.size() != size()) throw std::invalid_argument("Bodies::reorder: the order must name every body once");
+  const auto once = [&](std::size_t b) { return b < size() && named[b]++ == 0; };
+  if (order.size() != size() || !std::all_of(order.begin(), order.end(), once))
+    throw std::invalid_argument("Bodies::reorder: the order must name every body once");
   std::vector<int> spheres_body, spheres_first;
   std::vector<Eigen::Vector3d> spheres_offset, spheres_position;
   std::vector<double> spheres_radius;

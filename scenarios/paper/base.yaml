@@ -51,9 +51,9 @@
 # a fifth off the coupled step on an AMD EPYC, and in the 48^3 box at 30 /s
 # to strain 3 eta_r, mu, Z and f within 1.1 combined errors of the double
 # lattice over two packings (bench/README.md, "Single precision").
-# One point, this file at 30 /s to strain 5, takes 47 minutes on 2 cores of
-# an AMD EPYC (Zen 3): eta_r = 91.9 +- 3.1, mu = 0.647 +- 0.006, Z = 3.51
-# +- 0.03 at sigma_tilde = 8.4 (bench/runs/paper_30s_strain5/).
+# One point, this file at 30 /s to strain 5, takes 15 minutes on the 2
+# vCPUs of an AMD EPYC (Zen 5): eta_r = 87.5 +- 1.5, mu = 0.654 +- 0.007,
+# Z = 3.47 +- 0.02 at sigma_tilde = 8.0 (bench/runs/paper_30s_strain5_time_to_point/).
 # Variants (oobleck run FILE --variant NAME, tools/sweep --set variant=...):
 #   lattice      as written
 #   stokes_drag  no lattice: each sphere feels its isolated Stokes drag and

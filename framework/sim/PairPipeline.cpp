@@ -43,8 +43,9 @@ const Schema& PairPipeline::schema() {
     s.choice("implicit_friction", {"auto", "true", "false"},
              "implicit: true puts a sticking pair's friction spring in the solve where the tangential law gives "
              "its response; false advances friction at the sub-step's start, its stable interval bounding the "
-             "sub-step; auto puts it in the solve only where that bound would ask for more than 8 sub-steps per "
-             "fluid step")
+             "sub-step; auto puts it in the solve where that bound would ask for more than 4 sub-steps per fluid "
+             "step, where the medium, coupled once per fluid step, no longer resolves the explicit spring's "
+             "oscillation")
         .fallback("auto");
     s.real("tolerance", dim::none,
            "implicit: relative residual at which the conjugate-gradient solve of the network stops")

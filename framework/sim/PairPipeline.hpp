@@ -87,13 +87,19 @@ class PairPipeline final : public Module {
   /// implicit_friction: most re-solves of a sub-step after releasing sliding pairs.
   static constexpr int kFrictionRounds = 3;
   /// implicit_friction: auto puts friction in the solve where its explicit
-  /// stable interval would ask for more sub-steps per fluid step than this.
-  /// The crossover measured on the paper's system (bench/README.md, "Time to
-  /// one steady-state point"): the explicit spring's 20 sub-steps at 3 /s
-  /// cost four times the solve's 2.4 (1.3 solves each); at 7 and at 4
-  /// sub-steps (30 and 100 /s) the explicit spring is as fast or faster,
-  /// the solve then releasing many sliding pairs (3 solves per sub-step).
-  static constexpr double kAutoFrictionSubsteps = 8.0;
+  /// stable interval would ask for more sub-steps per fluid step than this,
+  /// for accuracy: the medium's force on a body is evaluated once per fluid
+  /// step and held over its sub-steps, and where the explicit spring's
+  /// period 2 pi sqrt(m_red / k_t) = 2 pi / (stiffness_fraction N) spans
+  /// fewer than about 8 fluid steps (N > 4 at stiffness_fraction 0.2) the
+  /// lattice's lagged response to its undamped oscillation loosens the
+  /// frictional network. Measured on the paper's system in a 48^3 box at 30 /s (N = 7):
+  /// eta_r 106 +- 5 with the spring explicit against 283 +- 47 in the solve
+  /// and 304 +- 32 with the spring explicit at four times the fluid steps
+  /// (N = 4; bench/README.md, "The explicit friction spring and the fluid
+  /// step"). The solve's L-stable step damps the oscillation and is
+  /// insensitive to the fluid step.
+  static constexpr double kAutoFrictionSubsteps = 4.0;
   /// newton_iterations: a correction moves a pair's linearisation gap at most
   /// this far towards contact, g_new >= kGapFloor g (a fraction-to-boundary
   /// rule, as interior-point methods keep their iterates feasible).

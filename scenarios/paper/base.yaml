@@ -28,19 +28,18 @@
 # 0.05 dx (remap_distance): on the quick-start suspension this changes eta_r
 # by 0.2 % (its error bar is 2.4 %) and saves two thirds of the mapping.
 # The contacts are stepped implicitly (contacts.integration: implicit,
-# framework/contacts/ImplicitNetwork.hpp) with the friction spring explicit
-# (contacts.implicit_friction: false): its stable interval sets 4, 7, 12 and
-# 20 sub-steps per fluid step at 100, 30, 10 and 3 /s, where the explicit
-# strategy takes 40 to 250. Friction in the solve, which the framework's
-# `auto` would take below 30 /s here, is not accurate where friction carries
-# the stress at moderate loads: in a 48^3 box at 30 /s (strain 1-3) it gives
-# eta_r = 191 +- 20, mu = 0.524 +- 0.009 against 106 +- 5, 0.636 +- 0.014
-# with the spring explicit, and phi = 0.58 at 10 /s jams with it (eta_r about
-# 11 000, three times the 100 /s point's); bench/README.md, "Friction in the
-# solve at moderate loads". In a 48^3 box at 30 /s to strain 1.5
-# it gives eta_r = 108 +- 5, mu = 0.625 +- 0.013, Z = 3.64 +- 0.06 against
-# 91 +- 6, 0.642 +- 0.017, 3.58 +- 0.06 from the explicit strategy with
-# explicit lubrication at 81 sub-steps (bench/README.md).
+# framework/contacts/ImplicitNetwork.hpp), the friction spring in the solve
+# where its explicit stable interval would ask for more than 4 sub-steps
+# per fluid step (contacts.implicit_friction: auto: below 100 /s here).
+# There the spring's period spans fewer than 8 fluid steps, and the
+# lattice, coupled once per fluid step, does not follow its undamped
+# oscillation: in a 48^3 box at 30 /s (strain 1-3) the spring explicit gives
+# eta_r = 106 +- 5, mu = 0.636 +- 0.014, and again explicit but at four
+# times the fluid steps per strain 304 +- 32, 0.530 +- 0.017, where the
+# solve gives 283 +- 47, 0.523 +- 0.013 at the file's fluid step
+# (bench/README.md, "The explicit friction spring and the fluid step").
+# At 100 /s the explicit spring (4 sub-steps) agrees with the solve and is
+# cheaper (bench/README.md).
 # The network's conjugate gradients stop at a relative residual of 1e-4
 # (contacts.tolerance; the framework's default is 1e-6), 9.5 and 16
 # iterations a solve at 30 and 100 /s instead of 16 and 29: run on from
@@ -65,13 +64,12 @@
 #                the reference the implicit default was checked against
 #   implicit_friction  the friction spring in the implicit solve at every
 #                rate, the sub-steps bounded by 0.6 of its interval over the
-#                frictional pairs only. Whole runs against friction explicit
-#                (bench/README.md): at 3 /s (f = 0.0004) 28 min against about
-#                72 (2.4 sub-steps against 20), eta_r, mu, Z within 0.6
-#                combined errors; at 100 /s within 1.7; at 30 /s in a 48^3
-#                box eta_r 1.8 times too high (above)
-#   auto_friction  the framework's implicit_friction: auto (the solve where
-#                the explicit spring would need over 8 sub-steps per fluid step)
+#                frictional pairs only: at 100 /s within 1.7 combined errors
+#                of the explicit spring, 1.4 times its cost (bench/README.md)
+#   explicit_friction  the friction spring explicit at every rate, its
+#                stable interval bounding the sub-steps: at 3 /s (f = 0.0004)
+#                72 min against 28, the same eta_r, mu, Z within 0.6
+#                combined errors; at 30 /s eta_r too low by a factor 2.7 (above)
 #   double       the populations in double precision
 # and the convergence checks of one state point (campaigns/convergence.yaml):
 #   larger_box     a box 1.5 times larger each way, 144 x 96 x 144 um (about 4100 spheres)
@@ -98,7 +96,7 @@ output:
   checkpoint_every: 5000
 contacts:
   integration: implicit
-  implicit_friction: false
+  implicit_friction: auto
   tolerance: 1e-4
   max_substeps: 2000
 modules:
@@ -119,7 +117,7 @@ variants:  # oobleck run FILE --variant NAME; tools/sweep --set variant=NAME,NAM
   coulomb: {modules: {critical_load: null, coulomb: {}}}
   explicit: {contacts: {integration: explicit}, modules: {lubrication: {integration: explicit}}}
   implicit_friction: {contacts: {implicit_friction: true}}
-  auto_friction: {contacts: {implicit_friction: auto}}
+  explicit_friction: {contacts: {implicit_friction: false}}
   double: {modules: {fluid_lbm: {precision: double}}}
   larger_box: {domain: {cells: [144, 96, 144]}}
   finer_lattice:

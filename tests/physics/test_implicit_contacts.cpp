@@ -235,13 +235,14 @@ TEST_CASE("implicit friction follows the explicit strategy with a stiff spring a
   CHECK(run.simulation().contact_store().stats.overlaps == 0);
 }
 
-TEST_CASE("implicit_friction auto solves for the spring only where its explicit bound asks for over 8 sub-steps",
+TEST_CASE("implicit_friction auto solves for the spring only where its explicit bound asks for over 4 sub-steps",
           "[unit][contacts][implicit]") {
-  // The pressed pair of the test above, rolling under the side push: with
-  // k_t dt^2 / m_red = 93 an explicit spring needs sqrt(93) / 0.2 = 48
-  // sub-steps per fluid step (stiffness_fraction 0.2), with 0.93 it needs
-  // 4.8. auto must run bit for bit as true in the first case and as false in
-  // the second.
+  // The pressed pair of the test above, rolling under the side push. auto
+  // estimates on the lightest pair of free spheres, m_red = m / 2, twice
+  // the pressed pair's 93 for k_t dt^2 / m_red: k_t = 5e4 asks for
+  // sqrt(186) / 0.2 = 68 sub-steps per fluid step (stiffness_fraction 0.2),
+  // k_t = 100 for 3.0. auto must run bit for bit as true in the first case
+  // and as false in the second.
   const auto scene = [](double stiffness, const std::string& choice) {
     std::string text = pressed_pair(0.0035, 0.05, "integration: implicit, implicit_friction: " + choice,
                                     "  critical_load: {force: 0.01}\n  friction_luding: {mu: 0.5, stiffness: " +
@@ -250,7 +251,7 @@ TEST_CASE("implicit_friction auto solves for the spring only where its explicit 
     text.replace(text.find(push), push.size(), "body_force: [" + test::num(-0.05) + ", 0.01, 0]");
     return text;
   };
-  for (const auto& [stiffness, equivalent] : {std::pair{5.0e4, "true"}, std::pair{5.0e2, "false"}}) {
+  for (const auto& [stiffness, equivalent] : {std::pair{5.0e4, "true"}, std::pair{1.0e2, "false"}}) {
     Run automatic = test::make_run_text(scene(stiffness, "auto"));
     Run chosen = test::make_run_text(scene(stiffness, equivalent));
     Run other = test::make_run_text(scene(stiffness, std::string(equivalent) == "true" ? "false" : "true"));

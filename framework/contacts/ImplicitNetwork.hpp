@@ -50,7 +50,9 @@
 // frictional pairs. Without implicit_friction (or for a law that
 // gives no response) the law is advanced explicitly at the sub-step's
 // start, and its stable interval (sqrt(m_red / k_t) for a Luding spring)
-// bounds the sub-step.
+// bounds the sub-step; with a medium coupled once per fluid step it is
+// accurate only where the spring's period spans several fluid steps
+// (PairPipeline::kAutoFrictionSubsteps).
 //
 // Stability: for one pair, m u' = -k x - R u, the step reads
 // u_1 (m + R dt + k dt^2) = m u_0 - dt k x_0 with x_1 = x_0 + dt u_1; its

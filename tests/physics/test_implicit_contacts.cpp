@@ -328,32 +328,72 @@ TEST_CASE("bad implicit-contact settings are refused naming the key", "[unit][co
 TEST_CASE("implicit contacts give the dense frictional rheology of the explicit strategy at fine sub-steps",
           "[physics][contacts][implicit][slow]") {
   // scenarios/validation/shear_thickening.yaml at 20 /s: phi = 0.56, the
-  // critical load, sigma_tilde about 12-27, most contacts frictional. The
+  // critical load, sigma_tilde about 5-40, most contacts frictional. The
   // reference is the explicit strategy at a quarter of its default stiffness
-  // fraction (about 270 sub-steps per fluid step); the implicit strategy at
+  // fraction (100-300 sub-steps per fluid step); the implicit strategy at
   // its defaults, friction in the solve, takes about 8 (friction_fraction
-  // of the spring's interval at Stokes scale 300). mu agrees within two
-  // combined standard errors (measured on 2 cores: 0.498 +- 0.028 against
-  // 0.497 +- 0.032; with friction explicit, 25 sub-steps, 0.527 +- 0.024;
-  // friction in the solve without the friction_fraction bound, 2 sub-steps,
+  // of the spring's interval at Stokes scale 300). Over two units of strain
+  // this box's stress bursts make one packing's mu differ between the
+  // strategies by more than its block errors (measured on an AMD EPYC: seed
+  // 1, 0.568 +- 0.038 against 0.464 +- 0.023; seed 2, 0.504 +- 0.026 against
+  // 0.569 +- 0.026), so the test averages two packings and takes the
+  // larger of the block errors' and the two differences' spread as the
+  // error of the mean difference, which must lie within two of it. Without
+  // the friction_fraction bound (2 sub-steps) friction in the solve gave mu
   // 0.649 +- 0.021 and f 0.24 against 0.71: too long a step damps the
-  // network's elastic response). eta_r is not compared: over two units of
-  // strain its stress bursts make it differ between runs by more than its
-  // block-average error; bench/README.md compares whole runs of the paper's
-  // system.
+  // network's elastic response. eta_r is not compared (its bursts are
+  // larger still); bench/README.md compares whole runs of the paper's system.
   using test::steady;
   const auto point = [&](const std::vector<std::string>& overrides) {
     Run run = test::make_run("validation/shear_thickening.yaml", overrides);
     run.execute();
     return std::array{steady(run, "macroscopic_friction"), steady(run, "substeps_mean")};
   };
-  const auto reference = point({"domain.shear_rate=20 /s", "contacts.stiffness_fraction=0.05"});
-  const auto implicit = point({"domain.shear_rate=20 /s", "contacts.integration=implicit"});
-  INFO("mu " << implicit[0].mean << " +- " << implicit[0].error << " against " << reference[0].mean << " +- "
-             << reference[0].error);
-  CHECK(std::abs(implicit[0].mean - reference[0].mean) <= 2.0 * std::hypot(implicit[0].error, reference[0].error));
-  INFO("sub-steps per fluid step: implicit " << implicit[1].mean << ", reference " << reference[1].mean);
-  CHECK(implicit[1].mean <= 0.25 * reference[1].mean);
+  std::vector<double> differences;
+  double variance = 0.0;
+  for (const char* seed : {"1", "2"}) {
+    const std::string packing = std::string("modules.shape_clumps.packing.seed=") + seed;
+    const auto reference = point({"domain.shear_rate=20 /s", "contacts.stiffness_fraction=0.05", packing});
+    const auto implicit = point({"domain.shear_rate=20 /s", "contacts.integration=implicit", packing});
+    INFO("seed " << seed << ": mu " << implicit[0].mean << " +- " << implicit[0].error << " against "
+                 << reference[0].mean << " +- " << reference[0].error << "; sub-steps per fluid step "
+                 << implicit[1].mean << " against " << reference[1].mean);
+    CHECK(implicit[1].mean <= 0.25 * reference[1].mean);
+    differences.push_back(implicit[0].mean - reference[0].mean);
+    variance += implicit[0].error * implicit[0].error + reference[0].error * reference[0].error;
+  }
+  const double mean = 0.5 * (differences[0] + differences[1]);
+  const double error = std::max(0.5 * std::sqrt(variance), 0.5 * std::abs(differences[0] - differences[1]));
+  INFO("mean difference in mu " << mean << " +- " << error);
+  CHECK(std::abs(mean) <= 2.0 * error);
+}
+
+TEST_CASE("friction in the solve needs no finer fluid step with the lattice; the explicit spring does",
+          "[physics][contacts][implicit][lattice][slow]") {
+  // scenarios/paper/base.yaml in a 48^3 box at 30 /s (sigma_tilde about 6,
+  // most contacts frictional), double populations, strain 0.1-0.3. The
+  // lattice's force on a body is evaluated once per fluid step; the explicit
+  // friction spring's period spans 4.5 fluid steps at the file's Stokes
+  // scale of 20 and 9 at four times the fluid steps per strain (scale 5).
+  // The reference is the explicit spring at scale 5; friction in the solve
+  // (implicit_friction: auto here) at the file's scale must agree with it
+  // in mu within two combined standard errors. Measured on an AMD EPYC:
+  // mu 0.744 +- 0.018 in the solve against 0.734 +- 0.018; the explicit
+  // spring at the file's scale gives 0.810 +- 0.015, 3.2 combined errors off
+  // (bench/README.md, "The explicit friction spring and the fluid step").
+  using test::steady;
+  const auto mu = [](const std::string& run_keys, const std::string& friction) {
+    Run run = test::make_run("paper/base.yaml", {"domain.cells=[48, 48, 48]", "domain.shear_rate=30 /s", run_keys,
+                                                 "modules.observers.discard_strain=0.1", "modules.observers.every=10",
+                                                 "output.checkpoint_every=0", "modules.fluid_lbm.precision=double",
+                                                 "contacts.implicit_friction=" + friction});
+    run.execute();
+    return steady(run, "macroscopic_friction");
+  };
+  const BlockAverage reference = mu("run={strain: 0.3, max_steps: 12024}", "false");
+  const BlockAverage solved = mu("run={strain: 0.3, max_steps: 3006}", "auto");
+  INFO("mu " << solved.mean << " +- " << solved.error << " against " << reference.mean << " +- " << reference.error);
+  CHECK(std::abs(solved.mean - reference.mean) <= 2.0 * std::hypot(solved.error, reference.error));
 }
 
 TEST_CASE("the lubrication response is the Jeffrey-Onishi law's own Jacobian", "[physics][contacts][implicit]") {

@@ -432,14 +432,8 @@ void PairPipeline::evaluate_network(Simulation& sim) {
     }
     const double dt = clock.substep_length();
     linearize(sim, dt, overlaps, first_overlap);
-    solve_network(sim, dt);
-    for (int round = 0; implicit_friction_ && round < kFrictionRounds && release_sliding(sim, dt) > 0; ++round)
-      solve_network(sim, dt);
-    for (int newton = 0; newton < newton_iterations_ && relinearize(sim, dt) > 0; ++newton) {
-      solve_network(sim, dt);
-      for (int round = 0; implicit_friction_ && round < kFrictionRounds && release_sliding(sim, dt) > 0; ++round)
-        solve_network(sim, dt);
-    }
+    solve_releasing(sim, dt);
+    for (int newton = 0; newton < newton_iterations_ && relinearize(sim, dt) > 0; ++newton) solve_releasing(sim, dt);
     double longest = longest_accepted(sim, dt);
     if (longest >= dt) {
       apply_network(sim, dt);
@@ -548,7 +542,18 @@ void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::pt
   first_overlap = first;
 }
 
-void PairPipeline::solve_network(Simulation& sim, double dt) {
+void PairPipeline::solve_releasing(Simulation& sim, double dt) {
+  if (!implicit_friction_) {
+    solve_network(sim, dt, tolerance_);
+    return;
+  }
+  const double rounds = std::max(tolerance_, kRoundsTolerance);
+  solve_network(sim, dt, rounds);
+  for (int round = 0; round < kFrictionRounds && release_sliding(sim, dt) > 0; ++round) solve_network(sim, dt, rounds);
+  if (rounds > tolerance_) solve_network(sim, dt, tolerance_);
+}
+
+void PairPipeline::solve_network(Simulation& sim, double dt, double tolerance) {
   ContactStore& store = sim.contact_store();
   const bodies::Bodies& b = sim.bodies();
   const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
@@ -567,7 +572,7 @@ void PairPipeline::solve_network(Simulation& sim, double dt) {
   }
   const double guess = warm_start_ && last_solve_dt_ > 0.0 ? dt / last_solve_dt_ : 0.0;
   const ImplicitNetwork::Result solved =
-      network_.solve(b, store, dt, rhs_linear_, rhs_angular_, tolerance_, max_iterations_, guess);
+      network_.solve(b, store, dt, rhs_linear_, rhs_angular_, tolerance, max_iterations_, guess);
   last_solve_dt_ = dt;
   ContactStats& stats = store.stats;
   ++stats.interval_solves;
@@ -575,8 +580,9 @@ void PairPipeline::solve_network(Simulation& sim, double dt) {
   if (!solved.converged) {
     std::ostringstream m;
     m << "step " << sim.clock().step << ", sub-step " << sim.clock().substep + 1
-      << ": the implicit contact solve did not reach contacts.tolerance = " << tolerance_ << " in "
-      << max_iterations_ << " iterations (" << list_->pairs().size()
+      << ": the implicit contact solve did not reach a relative residual of " << tolerance
+      << " (contacts.tolerance = " << tolerance_ << ") in " << max_iterations_ << " iterations ("
+      << list_->pairs().size()
       << " pairs). Raise contacts.max_iterations or contacts.tolerance, or shorten the sub-steps "
          "(contacts.gap_fraction, contacts.substeps).";
     throw RunError(m.str());

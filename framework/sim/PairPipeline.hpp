@@ -86,6 +86,13 @@ class PairPipeline final : public Module {
   static constexpr std::size_t kBatch = 64;
   /// implicit_friction: most re-solves of a sub-step after releasing sliding pairs.
   static constexpr int kFrictionRounds = 3;
+  /// implicit_friction: the rounds' solves, which decide which pairs slide,
+  /// stop at this relative residual (or contacts.tolerance if looser); the
+  /// last is refined to contacts.tolerance. On the paper's system at 30 /s
+  /// this takes 105 iterations per fluid step instead of 163, and moves the
+  /// stress after 500 fluid steps by 4e-4 of itself, a tenth of what one
+  /// sub-step more moves it (bench/README.md, "The network solve's tolerance").
+  static constexpr double kRoundsTolerance = 1e-2;
   /// implicit_friction: auto puts friction in the solve where its explicit
   /// stable interval would ask for more sub-steps per fluid step than this,
   /// for accuracy: the medium's force on a body is evaluated once per fluid
@@ -149,8 +156,16 @@ class PairPipeline final : public Module {
   /// again, shorter, from the same friction history.
   void evaluate_network(Simulation& sim);
   void linearize(Simulation& sim, double dt, long& overlaps, std::ptrdiff_t& first_overlap);
-  /// Solves for the velocities at the sub-step's end (predicted_, predicted_angular_).
-  void solve_network(Simulation& sim, double dt);
+  /// Solves for the velocities at the sub-step's end (predicted_,
+  /// predicted_angular_), to a relative residual `tolerance`.
+  void solve_network(Simulation& sim, double dt, double tolerance);
+  /// The solve with implicit_friction's rounds: solved to kRoundsTolerance,
+  /// sliding pairs released and the network solved again, at most
+  /// kFrictionRounds times, then the last solution refined to the
+  /// tolerance (warm-started from it). Which pairs slide is decided
+  /// on the rounds' looser velocities; without implicit_friction one solve
+  /// to the tolerance.
+  void solve_releasing(Simulation& sim, double dt);
   /// newton_iterations: linearises the normal law and the squeeze resistance
   /// of each pair whose reached gap left its linearisation gap afresh about
   /// the reached gap (PairPipeline.hpp, integration); returns how many moved.

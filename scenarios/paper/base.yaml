@@ -50,10 +50,9 @@
 # a fifth off the coupled step on an AMD EPYC, and in the 48^3 box at 30 /s
 # to strain 3 eta_r, mu, Z and f within 1.1 combined errors of the double
 # lattice over two packings (bench/README.md, "Single precision").
-# One point, this file at 30 /s to strain 5, takes 17 minutes on the 2
-# vCPUs of an AMD EPYC (Zen 5): eta_r = 258 +- 10, mu = 0.522 +- 0.005,
-# Z = 3.54 +- 0.01 at sigma_tilde = 23.5
-# (docs/reproduction/mu_of_Iv/volumefraction=0.56_shearrate=30s.summary.json).
+# One point, this file at 30 /s to strain 5, takes 15 minutes on the 2
+# vCPUs of an AMD EPYC (Zen 5): eta_r = 242 +- 16, mu = 0.525 +- 0.006,
+# Z = 3.52 +- 0.02 at sigma_tilde = 22 (bench/runs/paper_30s_strain5_time_to_point/).
 # Variants (oobleck run FILE --variant NAME, tools/sweep --set variant=...):
 #   lattice      as written
 #   stokes_drag  no lattice: each sphere feels its isolated Stokes drag and

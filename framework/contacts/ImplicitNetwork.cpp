@@ -137,7 +137,7 @@ void ImplicitNetwork::factor_blocks(const bodies::Bodies& b, const ContactStore&
 
 ImplicitNetwork::Result ImplicitNetwork::solve(const bodies::Bodies& b, const ContactStore& store, double dt,
                                                Vectors rhs_linear, Vectors rhs_angular, double tolerance,
-                                               int max_iterations, double guess) {
+                                               int max_iterations, double guess, bool same_matrix) {
   const auto n = static_cast<std::ptrdiff_t>(b.size());
   const std::ptrdiff_t blocks = (n + kBlock - 1) / kBlock;
   partial_.resize(static_cast<std::size_t>(blocks));
@@ -151,8 +151,8 @@ ImplicitNetwork::Result ImplicitNetwork::solve(const bodies::Bodies& b, const Co
   // array is read by all before a later loop, behind a barrier, writes it.
 #pragma omp parallel
   {
-    factor_blocks(b, store, dt);
-    // x = guess dV_last (or 0), r = b, each block's b . P b
+    if (!same_matrix) factor_blocks(b, store, dt);
+      // x = guess dV_last (or 0), r = b, each block's b . P b
 #pragma omp for schedule(static)
     for (std::ptrdiff_t block = 0; block < blocks; ++block) {
       double bb = 0.0;

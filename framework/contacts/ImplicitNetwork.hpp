@@ -107,10 +107,11 @@ class ImplicitNetwork {
   /// starts from `guess` times the last solve's dV (a warm start: over
   /// consecutive sub-steps dV ~ dt a changes little, so guess = dt / dt_last),
   /// or from zero when guess is 0; the tolerance stays relative to the
-  /// right-hand side either way.
+  /// right-hand side either way. `same_matrix`: the links and bodies are
+  /// those of the last solve, whose preconditioner blocks are kept.
   Result solve(const bodies::Bodies& bodies, const ContactStore& store, double dt,
                std::span<const Eigen::Vector3d> rhs_linear, std::span<const Eigen::Vector3d> rhs_angular,
-               double tolerance, int max_iterations, double guess);
+               double tolerance, int max_iterations, double guess, bool same_matrix);
   /// Saves or restores the last solve's dV, the next warm start (checkpoints).
   void archive(StateArchive& archive);
   std::span<const Eigen::Vector3d> linear() const { return dv_linear_; }

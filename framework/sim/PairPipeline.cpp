@@ -544,35 +544,38 @@ void PairPipeline::linearize(Simulation& sim, double dt, long& overlaps, std::pt
 
 void PairPipeline::solve_releasing(Simulation& sim, double dt) {
   if (!implicit_friction_) {
-    solve_network(sim, dt, tolerance_);
+    solve_network(sim, dt, tolerance_, false);
     return;
   }
   const double rounds = std::max(tolerance_, kRoundsTolerance);
-  solve_network(sim, dt, rounds);
-  for (int round = 0; round < kFrictionRounds && release_sliding(sim, dt) > 0; ++round) solve_network(sim, dt, rounds);
-  if (rounds > tolerance_) solve_network(sim, dt, tolerance_);
+  solve_network(sim, dt, rounds, false);
+  for (int round = 0; round < kFrictionRounds && release_sliding(sim, dt) > 0; ++round)
+    solve_network(sim, dt, rounds, false);
+  if (rounds > tolerance_) solve_network(sim, dt, tolerance_, true);
 }
 
-void PairPipeline::solve_network(Simulation& sim, double dt, double tolerance) {
+void PairPipeline::solve_network(Simulation& sim, double dt, double tolerance, bool refine) {
   ContactStore& store = sim.contact_store();
   const bodies::Bodies& b = sim.bodies();
   const auto bodies_count = static_cast<std::ptrdiff_t>(b.size());
+  if (!refine) {
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
-    const auto k = static_cast<std::size_t>(body);
-    force_[k].setZero();
-    torque_[k].setZero();
-  }
-  gather(sim, store.load, force_, torque_);
+    for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+      const auto k = static_cast<std::size_t>(body);
+      force_[k].setZero();
+      torque_[k].setZero();
+    }
+    gather(sim, store.load, force_, torque_);
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
-    const auto k = static_cast<std::size_t>(body);
-    rhs_linear_[k] = dt * (b.force_fluid[k] + b.force_external[k] + b.force[k] + force_[k]);
-    rhs_angular_[k] = dt * (b.torque_fluid[k] + b.torque[k] + torque_[k]);
+    for (std::ptrdiff_t body = 0; body < bodies_count; ++body) {
+      const auto k = static_cast<std::size_t>(body);
+      rhs_linear_[k] = dt * (b.force_fluid[k] + b.force_external[k] + b.force[k] + force_[k]);
+      rhs_angular_[k] = dt * (b.torque_fluid[k] + b.torque[k] + torque_[k]);
+    }
   }
-  const double guess = warm_start_ && last_solve_dt_ > 0.0 ? dt / last_solve_dt_ : 0.0;
+  const double guess = refine ? 1.0 : warm_start_ && last_solve_dt_ > 0.0 ? dt / last_solve_dt_ : 0.0;
   const ImplicitNetwork::Result solved =
-      network_.solve(b, store, dt, rhs_linear_, rhs_angular_, tolerance, max_iterations_, guess);
+      network_.solve(b, store, dt, rhs_linear_, rhs_angular_, tolerance, max_iterations_, guess, refine);
   last_solve_dt_ = dt;
   ContactStats& stats = store.stats;
   ++stats.interval_solves;

@@ -157,8 +157,10 @@ class PairPipeline final : public Module {
   void evaluate_network(Simulation& sim);
   void linearize(Simulation& sim, double dt, long& overlaps, std::ptrdiff_t& first_overlap);
   /// Solves for the velocities at the sub-step's end (predicted_,
-  /// predicted_angular_), to a relative residual `tolerance`.
-  void solve_network(Simulation& sim, double dt, double tolerance);
+  /// predicted_angular_), to a relative residual `tolerance`. `refine`: the
+  /// system of the last solve again (no pair released since), its right-hand
+  /// side and preconditioner kept, continued from its solution.
+  void solve_network(Simulation& sim, double dt, double tolerance, bool refine);
   /// The solve with implicit_friction's rounds: solved to kRoundsTolerance,
   /// sliding pairs released and the network solved again, at most
   /// kFrictionRounds times, then the last solution refined to the

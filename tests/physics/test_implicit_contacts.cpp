@@ -368,8 +368,9 @@ TEST_CASE("implicit contacts give the dense frictional rheology of the explicit 
   CHECK(std::abs(mean) <= 2.0 * error);
 }
 
-TEST_CASE("friction in the solve needs no finer fluid step with the lattice; the explicit spring does",
-          "[physics][contacts][implicit][lattice][slow]") {
+TEST_CASE(
+    "friction in the solve at the scenario's fluid step matches the explicit spring at four times the fluid steps",
+    "[physics][contacts][implicit][lattice][slow]") {
   // scenarios/paper/base.yaml in a 48^3 box at 30 /s (sigma_tilde about 6,
   // most contacts frictional), double populations, strain 0.1-0.3. The
   // lattice's force on a body is evaluated once per fluid step; the explicit
